@@ -1,0 +1,21 @@
+# conda-forge equivalent of pyproject.toml (tests/test_environment.py keeps the two in step)
+name: switchsurf
+channels:
+  - conda-forge
+dependencies:
+  - python>=3.10
+  - pip
+  # core
+  - numpy>=1.24
+  - scipy>=1.11
+  - matplotlib>=3.7
+  # notebooks
+  - ipywidgets>=8
+  - jupyterlab>=4
+  - ipykernel>=6
+  # test
+  - pytest>=7
+  - nbval>=0.10
+  - hypothesis>=6
+  - pip:
+      - -e .

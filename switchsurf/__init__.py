@@ -1,0 +1,12 @@
+"""switchsurf: running surfaces of railway switches and crossings.
+
+Builds the surface of a switch by skinning measured cross-sections placed
+along a track curve, as in I. Mokhtarian, "A computational model for switch
+surfaces", M.S. thesis, Northern Illinois University, 2015; and goes beyond
+it for measured switch-and-crossing data. Lengths in metres, angles in radians.
+"""
+
+from .errors import *  # noqa: F401,F403
+from .splines import SPLINE_KINDS, make_spline  # noqa: F401
+
+__version__ = "0.1.0"
