@@ -8,5 +8,8 @@ it for measured switch-and-crossing data. Lengths in metres, angles in radians.
 
 from .errors import *  # noqa: F401,F403
 from .splines import SPLINE_KINDS, make_spline  # noqa: F401
+from .rotation import Rx, Ry, Rz, rotation_matrix, rotation_matrix_partials, angles_from_matrix  # noqa: F401
+from .track import Track, TrackCurve, TrackDiagnostics  # noqa: F401
+from .io.track import read_track, write_track  # noqa: F401
 
 __version__ = "0.1.0"
