@@ -12,7 +12,7 @@ import numpy as np
 CURVE_COLOURS = {"center": "0.35", "left": "tab:blue", "right": "tab:red"}
 
 
-def plot_track(track, *, frames_every=3.0, axis_length=1.0):
+def plot_track(track, *, frames_every=3.0, axis_length=0.6):
     """Plan and elevation of a track's three curves with frames drawn along them.
 
     The counterpart of thesis Figs 1 and 6: each curve with its track frame's
@@ -33,14 +33,13 @@ def plot_track(track, *, frames_every=3.0, axis_length=1.0):
     """
     import matplotlib.pyplot as plt
 
-    fig, (plan, elev) = plt.subplots(2, 1, figsize=(11, 6.5), height_ratios=[1.2, 1], layout="constrained")
+    fig, (plan, elev) = plt.subplots(2, 1, figsize=(11, 5.5), height_ratios=[1, 1.3], layout="constrained")
     for name, cv in track.curves().items():
         col = CURVE_COLOURS[name]
         s = np.linspace(*cv.S_range, 400)
         R = cv.position(s)
         plan.plot(R[:, 0], R[:, 1], color=col, label=f"{name} curve")
-        elev.plot(s, 1000 * (R[:, 2] - track.center.position(np.clip(s, *track.center.S_range))[:, 2]),
-                  color=col, label=name)
+        elev.plot(s, 1000 * R[:, 2], color=col, label=name)
         st = np.arange(cv.S_range[0], cv.S_range[1] + 1e-9, frames_every)
         P, A = cv.position(st), cv.frame(st)
         for axis, style in ((0, dict(color="k")), (1, dict(color=col, alpha=0.7))):
@@ -53,8 +52,8 @@ def plot_track(track, *, frames_every=3.0, axis_length=1.0):
     plan.set_title("Plan: curves, nodes and track frames (black: x axis, coloured: y axis)")
     plan.legend(loc="lower left", fontsize="small")
     elev.set_xlabel("S along each curve (m)")
-    elev.set_ylabel("Z − Z_center (mm)")
-    elev.set_title("Elevation relative to the centre line: cant lifts the outer (left) rail")
+    elev.set_ylabel("Z (mm)")
+    elev.set_title("Elevation: the grade lifts all three; cant turns the rails about the centre line")
     elev.grid(alpha=0.3)
     elev.legend(fontsize="small")
     return fig

@@ -1,0 +1,14 @@
+"""The main job runs end to end and writes its figures."""
+
+import subprocess
+import sys
+
+
+def test_demo_command_writes_track_figure(tmp_path):
+    out = tmp_path / "demo"
+    proc = subprocess.run([sys.executable, "-m", "switchsurf", "demo", "--out", str(out)],
+                          capture_output=True, text=True, env={"MPLBACKEND": "Agg", "PATH": ""}, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "smallest radius" in proc.stdout and "consistency" in proc.stdout
+    png = out / "track_plan_elevation.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
