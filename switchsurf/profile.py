@@ -1,0 +1,399 @@
+"""Profile sections: a spline z(y) through measured nodes at one S (thesis ch. 2.3–2.5).
+
+A section is a cross-section of the rail (or of blade and stock rail
+together) in the yz-plane of one track curve's frame at arc length S:
+x forward, z up, y to the LEFT. The thesis fits a spline z(y) through its
+nodes, y independent and strictly increasing (ch. 2.3), and divides it into
+segments at the sign changes of z'' (ch. 2.5; see :mod:`switchsurf.segments`).
+
+Spline kinds (``spline=``, the names of :mod:`switchsurf.splines`)
+------------------------------------------------------------------
+=================  ==========  =========  =============  =================
+kind               continuity  overshoot  through nodes  fewest nodes
+=================  ==========  =========  =============  =================
+``cubic``          C²          yes        yes            4
+``cubic-natural``  C²          yes        yes            3
+``cubic-clamped``  C²          yes        yes            3
+``akima``          C¹          small      yes            3
+``makima``         C¹          small      yes            3
+``pchip``          C¹          none       yes            2
+``linear``         C⁰          none       yes            2
+``smoothing``      C²          yes        no             5
+=================  ==========  =========  =============  =================
+
+``cubic`` (not-a-knot ends) is the default and the most accurate for smooth
+data; the C¹ kinds have a z'' that jumps at nodes (sign changes can sit on
+a node); ``linear`` has z'' = 0 and cannot be segmented by curvature;
+``smoothing`` trades passing through the nodes for suppressing noise, with
+``lam`` in m³ (it weighs ∫z''² dy, in 1/m, against squared residuals, in m²).
+
+Segment numbering
+-----------------
+Segments are numbered from the track-centre (gauge) side outward, the order
+in which CONTACT lists profile points, and shown as I, II, III. For a
+*right*-rail section the track centre lies at +y, so segment 0 is the
+highest-y interval [b_{m−1}, b_m] and runs from y_start = b_m (t = 0, gauge
+side) to y_end = b_{m−1}. For a *left*-rail section, or ``curve=None``,
+segment 0 is [b_0, b_1], from y_start = b_0. The ``breakpoints`` array itself
+always increases in y. The surface places a node of parameter t in segment j
+at y = (1 − t)·y_start + t·y_end (thesis ch. 3.3).
+"""
+
+from __future__ import annotations
+
+import functools
+import numbers
+
+import numpy as np
+
+from .errors import DomainError, ProfileError, SegmentationError
+from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, ROMAN, Segmentation,
+                       segment_profile)
+from .splines import MIN_NODES, check_kind, make_spline
+
+__all__ = ["ProfileSection", "CURVES"]
+
+#: Track curves a section may belong to.
+CURVES = ("left", "right")
+
+
+class NodeHeights(np.ndarray):
+    """Node heights z (m), shape (n,): a read-only ndarray that is also the function z(y).
+
+    ``sec.z[i]``, ``np.asarray(sec.z)`` and arithmetic give plain arrays of
+    the nodes; ``sec.z(y, nu)`` evaluates the spline (see
+    :meth:`ProfileSection.evaluate`).
+    """
+
+    def __new__(cls, values, evaluate):
+        obj = np.array(values, dtype=float).view(cls)
+        obj._evaluate = evaluate
+        obj.flags.writeable = False
+        return obj
+
+    def __array_finalize__(self, obj):
+        self._evaluate = getattr(obj, "_evaluate", None)
+
+    def __call__(self, y, nu=0, **options):
+        return self._evaluate(y, nu, **options)
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        inputs = tuple(np.asarray(v) if isinstance(v, NodeHeights) else v for v in inputs)
+        if "out" in kwargs:
+            kwargs["out"] = tuple(np.asarray(v) if isinstance(v, NodeHeights) else v for v in kwargs["out"])
+        return getattr(ufunc, method)(*inputs, **kwargs)
+
+    def __array_function__(self, func, types, args, kwargs):
+        plain = lambda v: np.asarray(v) if isinstance(v, NodeHeights) else v  # noqa: E731
+        args = tuple(plain(v) for v in args)
+        kwargs = {k: plain(v) for k, v in kwargs.items()}
+        return func(*args, **kwargs)
+
+    def __getitem__(self, key):
+        return np.asarray(self)[key]
+
+    def __iter__(self):
+        return iter(np.asarray(self))
+
+    def __repr__(self):
+        return "NodeHeights(" + np.array2string(np.asarray(self), separator=", ") + ")"
+
+    def __reduce__(self):
+        return (np.array, (np.asarray(self),))
+
+
+def _readonly(a):
+    a = np.array(a, dtype=float)
+    a.flags.writeable = False
+    return a
+
+
+class ProfileSection:
+    """A cross-section z(y) at track position S, with its segments.
+
+    Parameters
+    ----------
+    S : float
+        Arc length of the section along its track curve (m).
+    y, z : array_like, shape (n,)
+        Nodes in the track curve's frame (m); y strictly increasing (y to the
+        left, z up).
+    spline : str
+        Kind of z(y); see the module docstring for the trade-offs.
+    curve : {"left", "right"}, optional
+        Track curve the section belongs to. Decides the segment numbering
+        (from the gauge side outward; see the module docstring).
+    lam : float, optional
+        Smoothing parameter of ``spline="smoothing"`` (m³, >= 0); ``None``
+        chooses it by generalised cross-validation.
+    end_slopes : (float, float), optional
+        End slopes dz/dy of ``spline="cubic-clamped"`` (default 0, 0).
+    breakpoints : array_like, optional
+        Explicit breakpoints (m), increasing: either only the interior ones or
+        the full array with ``y[0]`` and ``y[-1]``. Overrides the z'' rule.
+    min_width : float
+        Narrowest run of one sign of z'' kept as a segment (m).
+    curvature_threshold : float
+        Smallest peak |κ| (1/m) of a run kept as a segment. See
+        :mod:`switchsurf.segments` for both.
+    label : int or str, optional
+        Name of the section in messages (the section id of a file).
+    source : str, optional
+        Where the section came from, e.g. ``"file.csv:12"``, for messages.
+
+    Attributes
+    ----------
+    S : float
+    y : ndarray, shape (n,)
+        Read-only node abscissae (m).
+    z : NodeHeights, shape (n,)
+        Read-only node heights (m), an ndarray that is also callable:
+        ``sec.z(y, nu=0)`` evaluates the spline or its derivatives
+        (:meth:`evaluate`).
+    spline, curve, lam, label, source
+    pp : scipy.interpolate.PPoly
+        z(y); ``pp(y, nu)`` evaluates derivatives, extrapolating.
+    breakpoints : ndarray, shape (m + 1,)
+        Increasing in y (m), ``b_0 = y[0]``, ``b_m = y[-1]``. Computed on
+        first use; raises :class:`SegmentationError` for a profile without
+        curvature (``linear``, or straight data) unless given explicitly.
+    n_segments : int
+        m.
+
+    Raises
+    ------
+    ProfileError
+        Unsorted or duplicate y, too few nodes for the kind, NaN or infinity,
+        mismatched lengths, unknown kind or curve, ``lam`` out of range or
+        given to a kind that does not use it, bad breakpoints or thresholds.
+        The message names the section and S.
+
+    Notes
+    -----
+    Sections do not change after construction; :meth:`replace` and
+    :meth:`with_spline` return new ones.
+    """
+
+    def __init__(self, S, y, z, spline="cubic", *, curve=None, lam=None, end_slopes=None,
+                 breakpoints=None, min_width=DEFAULT_MIN_WIDTH,
+                 curvature_threshold=DEFAULT_CURVATURE_THRESHOLD, label=None, source=None):
+        self.label = label
+        self.source = source
+        where = dict(section=label, S=None)
+        if not isinstance(S, numbers.Real) and not (np.ndim(S) == 0 and np.isreal(S)):
+            raise ProfileError(f"S must be a number (m), not {S!r}", **where)
+        S = float(S)
+        if not np.isfinite(S):
+            raise ProfileError(f"S = {S} is not finite", **where, fix="give the section's arc length in m")
+        self.S = S
+        where["S"] = S
+        self._where = where
+        check_kind(spline, error=lambda *a, **k: ProfileError(*a, **where, **k), what="profile spline")
+        self.spline = spline
+        if curve is not None and curve not in CURVES:
+            raise ProfileError(f"curve must be 'left', 'right' or None, not {curve!r}", **where,
+                               fix="name the track curve (rail) the section belongs to")
+        self.curve = curve
+        y = np.asarray(y, dtype=float)
+        z = np.asarray(z, dtype=float)
+        if y.ndim != 1 or z.shape != y.shape:
+            raise ProfileError(f"y and z must be one-dimensional and of equal length, got shapes "
+                               f"{y.shape} and {z.shape}", **where, fix="give one z per y")
+        if y.size < MIN_NODES[spline]:
+            raise ProfileError(
+                f"{y.size} nodes are too few for a {spline!r} spline, which needs at least "
+                f"{MIN_NODES[spline]}", **where,
+                fix="measure more points or choose a kind that needs fewer, such as 'pchip' or 'linear'")
+        bad = ~(np.isfinite(y) & np.isfinite(z))
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise ProfileError(f"node {i} is not finite (y = {y[i]!r}, z = {z[i]!r}); "
+                               f"{int(bad.sum())} node(s) hold NaN or infinity", **where,
+                               fix="remove or repair those nodes")
+        dy = np.diff(y)
+        if np.any(dy <= 0):
+            i = int(np.argmax(dy <= 0))
+            if dy[i] == 0:
+                what = f"duplicate y = {1000 * y[i]:.6g} mm at nodes {i} and {i + 1}"
+                fix = "remove the duplicate node (y must be strictly increasing)"
+            else:
+                what = (f"y is not increasing: node {i + 1} (y = {1000 * y[i + 1]:.6g} mm) comes after "
+                        f"node {i} (y = {1000 * y[i]:.6g} mm)")
+                fix = "sort the nodes by y (a profile measured in the other direction must be reversed)"
+            raise ProfileError(what, **where, fix=fix)
+        if lam is not None and spline != "smoothing":
+            raise ProfileError(f"lam = {lam!r} applies only to spline='smoothing', not {spline!r}",
+                               **where, fix="drop lam or choose spline='smoothing'")
+        if end_slopes is not None and spline != "cubic-clamped":
+            raise ProfileError(f"end_slopes apply only to spline='cubic-clamped', not {spline!r}",
+                               **where, fix="drop end_slopes or choose spline='cubic-clamped'")
+        if lam is not None and not (isinstance(lam, numbers.Real) and np.isfinite(lam) and lam >= 0):
+            raise ProfileError(f"smoothing parameter lam = {lam!r} is out of range", **where,
+                               fix="give a finite lam >= 0 (in m³), or lam=None to choose it by "
+                                   "generalised cross-validation")
+        for name, v in (("min_width", min_width), ("curvature_threshold", curvature_threshold)):
+            if not (isinstance(v, numbers.Real) and np.isfinite(v) and v >= 0):
+                raise ProfileError(f"{name} = {v!r} must be a finite number >= 0", **where,
+                                   fix="see switchsurf.segments for what the thresholds mean")
+        self.lam = lam
+        self.end_slopes = end_slopes
+        self.min_width = float(min_width)
+        self.curvature_threshold = float(curvature_threshold)
+        self.y = _readonly(y)
+        self.z = NodeHeights(z, self.evaluate)
+        self.pp = make_spline(y, z, spline, lam=lam, end_slopes=end_slopes,
+                              error=lambda *a, **k: ProfileError(*a, **where, **k))
+        self._given_breakpoints = None if breakpoints is None else self._check_breakpoints(breakpoints)
+
+    # -- construction helpers -------------------------------------------------
+
+    def _check_breakpoints(self, b):
+        b = np.asarray(b, dtype=float)
+        y0, y1 = self.y[0], self.y[-1]
+        if b.ndim != 1 or not np.all(np.isfinite(b)):
+            raise ProfileError("breakpoints must be a one-dimensional array of finite y values (m)",
+                               **self._where)
+        if b.size >= 2 and b[0] == y0 and b[-1] == y1:
+            full = b
+        else:
+            full = np.concatenate([[y0], b, [y1]])
+        if np.any(np.diff(full) <= 0):
+            raise ProfileError(
+                f"breakpoints {np.round(1000 * b, 6).tolist()} mm must increase strictly and lie "
+                f"inside the section's y range [{1000 * y0:.6g}, {1000 * y1:.6g}] mm",
+                **self._where,
+                fix="give interior breakpoints in increasing y, or the full array with both ends")
+        return _readonly(full)
+
+    def replace(self, **changes):
+        """A new section with some constructor arguments changed.
+
+        ``S``, ``y``, ``z``, ``spline`` and every keyword option may be given;
+        the rest are taken from this section.
+        """
+        args = dict(S=self.S, y=self.y, z=self.z, spline=self.spline, curve=self.curve,
+                    lam=self.lam, end_slopes=self.end_slopes, breakpoints=self._given_breakpoints,
+                    min_width=self.min_width, curvature_threshold=self.curvature_threshold,
+                    label=self.label, source=self.source)
+        if "spline" in changes:
+            # Kind-specific options do not carry over to a different kind.
+            if changes["spline"] != "smoothing":
+                args["lam"] = None
+            if changes["spline"] != "cubic-clamped":
+                args["end_slopes"] = None
+        args.update(changes)
+        return ProfileSection(**args)
+
+    def with_spline(self, kind, **options):
+        """The same nodes with another spline kind (and its options)."""
+        return self.replace(spline=kind, **options)
+
+    # -- evaluation --------------------------------------------------------------
+
+    def evaluate(self, y, nu=0, *, extrapolate=False):
+        """Height z (m), or its nu-th derivative, at lateral position y; also ``sec.z(y, nu)``.
+
+        Parameters
+        ----------
+        y : array_like, shape (...)
+            Lateral positions (m).
+        nu : {0, 1, 2, 3}
+            Derivative order: z, dz/dy, d²z/dy² (1/m), d³z/dy³ (1/m²). The C¹
+            kinds have z'' and z''' only piecewise (one-sided at nodes);
+            ``linear`` allows nu <= 1.
+        extrapolate : bool
+            Continue the end polynomials outside [y[0], y[-1]] instead of
+            raising :class:`DomainError`.
+
+        Returns
+        -------
+        ndarray, shape (...)
+        """
+        if nu not in (0, 1, 2, 3):
+            raise ProfileError(f"derivative order nu = {nu!r} must be 0, 1, 2 or 3", **self._where)
+        if self.spline == "linear" and nu > 1:
+            raise ProfileError("a 'linear' profile has no second or third derivative", **self._where,
+                               fix="choose a curved spline kind such as 'cubic' or 'pchip'")
+        y = np.asarray(y, dtype=float)
+        if not extrapolate:
+            span = self.y[-1] - self.y[0]
+            tol = 1e-12 * max(span, 1.0)
+            out = (y < self.y[0] - tol) | (y > self.y[-1] + tol)
+            if np.any(out):
+                bad = y[out].ravel()[0]
+                raise DomainError(
+                    f"y = {1000 * bad:.6g} mm lies outside the section's range "
+                    f"[{1000 * self.y[0]:.6g}, {1000 * self.y[-1]:.6g}] mm", **self._where,
+                    fix="stay within the measured nodes, or pass extrapolate=True")
+            y = np.clip(y, self.y[0], self.y[-1])
+        return self.pp(y, nu)
+
+    def curvature(self, y):
+        """Signed curvature κ = z''/(1 + z'²)^{3/2} (1/m) at y (m), shape of y."""
+        d1 = self.evaluate(y, 1)
+        return self.evaluate(y, 2) / (1.0 + d1 * d1) ** 1.5
+
+    # -- segments ----------------------------------------------------------------
+
+    @functools.cached_property
+    def segmentation(self):
+        """The :class:`~switchsurf.segments.Segmentation` of this section (thesis ch. 2.5)."""
+        if self._given_breakpoints is not None:
+            b = self._given_breakpoints
+            signs = np.sign(self.pp(b[1:], 1) - self.pp(b[:-1], 1)).astype(int)
+            return Segmentation(b, signs, np.array([]))
+        seg = segment_profile(self.pp, self.y[0], self.y[-1], min_width=self.min_width,
+                              curvature_threshold=self.curvature_threshold)
+        if np.all(seg.signs == 0):
+            raise SegmentationError(
+                f"z'' of this {self.spline!r} profile is zero everywhere, so it has no "
+                "sign changes to divide it by", **self._where,
+                fix="give breakpoints= explicitly, or use a curved spline kind such as 'cubic'")
+        return seg
+
+    @property
+    def breakpoints(self):
+        """Breakpoints b_0 < … < b_m in y (m), both ends included; shape (m + 1,)."""
+        return self.segmentation.breakpoints
+
+    @property
+    def n_segments(self):
+        """Number of segments m."""
+        return self.breakpoints.size - 1
+
+    def _interval(self, j):
+        m = self.n_segments
+        if not (isinstance(j, numbers.Integral) and 0 <= j < m):
+            raise DomainError(f"segment {j!r} does not exist; this section has {m} (0 to {m - 1})",
+                              **self._where)
+        return m - 1 - j if self.curve == "right" else j
+
+    def segment_ends(self, j):
+        """(y_start, y_end) of segment j (0-based, from the gauge side outward), in m.
+
+        The node of parameter t in segment j lies at
+        y = (1 − t)·y_start + t·y_end (thesis ch. 3.3). For a right-rail
+        section y_start > y_end.
+        """
+        i = self._interval(j)
+        b = self.breakpoints
+        if self.curve == "right":
+            return float(b[i + 1]), float(b[i])
+        return float(b[i]), float(b[i + 1])
+
+    @property
+    def segment_signs(self):
+        """Sign of z'' on each segment in segment order (thesis: −1, +1, −1); shape (m,)."""
+        signs = self.segmentation.signs
+        return signs[::-1].copy() if self.curve == "right" else signs.copy()
+
+    def segment_name(self, j):
+        """Display name of segment j: "I", "II", "III", ..."""
+        self._interval(j)
+        return ROMAN[j] if j < len(ROMAN) else str(j + 1)
+
+    def __repr__(self):
+        name = f" {self.label}" if self.label is not None else ""
+        return (f"<ProfileSection{name} S={self.S:.6g} m, {self.y.size} nodes, "
+                f"y {1000 * self.y[0]:.6g}..{1000 * self.y[-1]:.6g} mm, {self.spline}, "
+                f"curve={self.curve}>")

@@ -1,0 +1,357 @@
+"""Division of a profile into segments by the sign of z'' (thesis ch. 2.5).
+
+The thesis splits each section z_k(y) where its second derivative changes
+sign: segments I and III have z'' < 0 (the convex crowns of switch blade and
+stock rail), segment II has z'' > 0 (the valley between them). Every section
+must then have the same number of segments, so that segment j of one section
+can be skinned to segment j of the next (ch. 3.3).
+
+Locating the sign changes
+-------------------------
+Every scheme of :mod:`switchsurf.splines` is a piecewise cubic (or linear),
+so z'' is linear on each spline interval and its root there is found in
+closed form — exactly, not by iteration. PCHIP, Akima and makima are only C¹:
+z'' jumps at the nodes and may change sign *at* a node; the left and right
+limits are compared there. For pieces of higher degree (a future quintic)
+the roots are bracketed on a sample grid and refined with Brent's method.
+
+Suppressing spurious sign changes
+---------------------------------
+Measurement noise, and the ringing of an interpolating spline near a sharp
+change of curvature, make z'' change sign where the shape does not. Two
+documented thresholds decide which *runs* (maximal intervals of one sign of
+z'') are real:
+
+``min_width`` (m)
+    A run narrower than this in y is not a segment. Choose it above the
+    width of noise wiggles (a few node spacings) and below the narrowest true
+    segment. The default, 0.25 mm, is half the 0.5 mm spacing of typical
+    profile measurements: it removes nothing a spline through clean data
+    produces, only single-interval flickers.
+``curvature_threshold`` (1/m)
+    A run whose curvature κ = z''/(1 + z'²)^{3/2} never exceeds this in
+    magnitude is "flat" and not a segment. Rail heads bend at radii of 13 to
+    300 mm (κ from 77 to 3.3 1/m); the default 0.5 1/m (radius 2 m) is far
+    below any of them, so it only removes near-straight stretches. κ is
+    sampled at five points per spline interval.
+
+Runs that fail either test are merged, the one that turns the tangent
+least first (turning angle |Δ atan z'| over the run, exact from z'): a run
+between two runs of one sign is absorbed with them; a run at either end joins
+its neighbour; a flat run (z'' = 0) between runs of opposite sign is split at
+its middle. Set both thresholds to 0 for the literal thesis rule; stretches
+where z'' is identically zero are then still merged, since they have no sign.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize
+
+from .errors import SegmentationError
+
+__all__ = [
+    "DEFAULT_MIN_WIDTH",
+    "DEFAULT_CURVATURE_THRESHOLD",
+    "Run",
+    "Segmentation",
+    "curvature_runs",
+    "sign_changes",
+    "segment_profile",
+    "check_segment_counts",
+    "ROMAN",
+]
+
+DEFAULT_MIN_WIDTH = 1.0e-3
+DEFAULT_CURVATURE_THRESHOLD = 0.5
+
+#: Display names of segments 0, 1, 2, ... (the thesis's I, II, III).
+ROMAN = ("I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X")
+
+_SAMPLES = 5  # curvature samples per spline interval (for run peaks)
+
+
+@dataclass(frozen=True)
+class Run:
+    """A maximal interval of one sign of z''.
+
+    Attributes
+    ----------
+    start, end : float
+        Ends in y (m), ``start < end``.
+    sign : int
+        +1 (z'' > 0, valley), −1 (z'' < 0, crown) or 0 (z'' ≡ 0).
+    peak : float
+        Largest ``sign·κ`` sampled in the run (1/m); 0 for flat runs.
+    """
+
+    start: float
+    end: float
+    sign: int
+    peak: float
+
+    @property
+    def width(self):
+        return self.end - self.start
+
+
+@dataclass(frozen=True)
+class Segmentation:
+    """Result of :func:`segment_profile`.
+
+    Attributes
+    ----------
+    breakpoints : ndarray, shape (m + 1,)
+        Increasing in y (m), both ends included.
+    signs : ndarray of int, shape (m,)
+        Sign of z'' on each interval ``[b_i, b_i+1]`` in increasing y (not in
+        segment numbering order).
+    raw_sign_changes : ndarray, shape (r,)
+        Every sign change of z'' before suppression (m).
+    """
+
+    breakpoints: np.ndarray
+    signs: np.ndarray
+    raw_sign_changes: np.ndarray
+
+
+def _curvature(pp, y):
+    d1 = pp(y, 1)
+    return pp(y, 2) / (1.0 + d1 * d1) ** 1.5
+
+
+def _interval_roots(coef, a, b, x0):
+    """Sign-change roots in (a, b) of the polynomial with local coefficients ``coef`` about x0."""
+    coef = np.trim_zeros(np.asarray(coef, dtype=float), "f")
+    if coef.size <= 1:
+        return []
+    if coef.size == 2:
+        r = x0 - coef[1] / coef[0]
+        fa, fb = np.polyval(coef, a - x0), np.polyval(coef, b - x0)
+        return [r] if fa * fb < 0 and a < r < b else []
+    # Higher degree: bracket on a grid, then Brent's method.
+    grid = np.linspace(a, b, 4 * coef.size + 1)
+    vals = np.polyval(coef, grid - x0)
+    f = lambda t: np.polyval(coef, t - x0)  # noqa: E731
+    return [optimize.brentq(f, grid[i], grid[i + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            for i in range(grid.size - 1) if vals[i] * vals[i + 1] < 0]
+
+
+def curvature_runs(pp, y_start, y_end):
+    """Split ``[y_start, y_end]`` into maximal runs of one sign of z''.
+
+    Parameters
+    ----------
+    pp : scipy.interpolate.PPoly
+        The profile z(y) (y and z in m).
+    y_start, y_end : float
+        Range (m), normally the first and last node.
+
+    Returns
+    -------
+    list of Run
+        Consecutive, covering the range, adjacent runs of different sign.
+    """
+    x = pp.x
+    if pp.c.shape[0] < 3:  # piecewise linear: z'' is zero inside every interval
+        return [Run(float(y_start), float(y_end), 0, 0.0)]
+    d2 = pp.derivative(2)
+    # z'' at the left end of every interval sets the scale of "zero".
+    tol = 1e-10 * float(np.max(np.abs(d2.c[-1])))
+    pieces = []  # (start, end, sign)
+    lo = max(0, int(np.searchsorted(x, y_start, side="right")) - 1)
+    hi = min(x.size - 1, int(np.searchsorted(x, y_end, side="left")))
+    for i in range(lo, hi):
+        a, b = max(x[i], y_start), min(x[i + 1], y_end)
+        if b <= a:
+            continue
+        coef = d2.c[:, i]
+        cuts = [a] + _interval_roots(coef, a, b, x[i]) + [b]
+        for p, q in zip(cuts[:-1], cuts[1:]):
+            ends = np.polyval(coef, np.array([p, 0.5 * (p + q), q]) - x[i])
+            sign = 0 if np.max(np.abs(ends)) <= tol else int(np.sign(ends[1]))
+            if sign == 0 and np.max(np.abs(ends)) > tol:
+                sign = int(np.sign(ends[0] + ends[2]))
+            pieces.append((p, q, sign))
+    runs = []
+    for p, q, sign in pieces:
+        if runs and runs[-1][2] == sign:
+            runs[-1][1] = q
+        else:
+            runs.append([p, q, sign])
+    out = []
+    for p, q, sign in runs:
+        if sign == 0:
+            out.append(Run(float(p), float(q), 0, 0.0))
+            continue
+        inner = x[(x > p) & (x < q)]
+        pts = np.concatenate([[p, q], inner])
+        edges = np.concatenate([[p], inner, [q]])
+        fill = (edges[:-1, None] + (edges[1:] - edges[:-1])[:, None]
+                * (np.arange(1, _SAMPLES + 1) / (_SAMPLES + 1))).ravel()
+        pts = np.concatenate([pts, fill])
+        peak = float(np.max(sign * _curvature(pp, pts)))
+        out.append(Run(float(p), float(q), sign, max(peak, 0.0)))
+    return out
+
+
+def sign_changes(pp, y_start, y_end):
+    """Every y (m) in the open range where z'' changes sign, with no suppression.
+
+    Returns
+    -------
+    ndarray, shape (r,)
+        Increasing. Flat stretches (z'' ≡ 0) between opposite signs count once,
+        at their middle.
+    """
+    runs = curvature_runs(pp, y_start, y_end)
+    return _segmentation(pp, runs, 0.0, 0.0).breakpoints[1:-1]
+
+
+def _turning(pp, run):
+    return abs(math.atan(float(pp(run.end, 1))) - math.atan(float(pp(run.start, 1))))
+
+
+def _segmentation(pp, runs, min_width, curvature_threshold):
+    runs = list(runs)
+
+    def weak(r):
+        return r.sign == 0 or r.width < min_width or r.peak < curvature_threshold
+
+    while len(runs) > 1:
+        flagged = [i for i, r in enumerate(runs) if weak(r)]
+        if not flagged:
+            break
+        i = min(flagged, key=lambda k: (_turning(pp, runs[k]), runs[k].width))
+        r = runs[i]
+        if i == 0 or i == len(runs) - 1:
+            j = 1 if i == 0 else i - 1
+            nb = runs[j]
+            merged = Run(min(r.start, nb.start), max(r.end, nb.end), nb.sign, nb.peak)
+            runs[min(i, j):max(i, j) + 1] = [merged]
+        elif runs[i - 1].sign == runs[i + 1].sign or r.sign != 0:
+            a, c = runs[i - 1], runs[i + 1]
+            sign = a.sign if a.sign == c.sign else (a.sign or c.sign)
+            merged = Run(a.start, c.end, sign, max(a.peak, c.peak))
+            runs[i - 1:i + 2] = [merged]
+        else:  # flat run between opposite signs: split it
+            mid = 0.5 * (r.start + r.end)
+            a, c = runs[i - 1], runs[i + 1]
+            runs[i - 1:i + 2] = [Run(a.start, mid, a.sign, a.peak), Run(mid, c.end, c.sign, c.peak)]
+    # Adjacent runs of one sign can appear after a split or end merge; join them.
+    joined = []
+    for r in runs:
+        if joined and joined[-1].sign == r.sign:
+            joined[-1] = Run(joined[-1].start, r.end, r.sign, max(joined[-1].peak, r.peak))
+        else:
+            joined.append(r)
+    bps = np.array([joined[0].start] + [r.end for r in joined])
+    return Segmentation(bps, np.array([r.sign for r in joined], dtype=int), np.array([]))
+
+
+def segment_profile(pp, y_start, y_end, *, min_width=DEFAULT_MIN_WIDTH,
+                    curvature_threshold=DEFAULT_CURVATURE_THRESHOLD):
+    """Breakpoints of a profile at the sign changes of z'' (thesis ch. 2.5).
+
+    Parameters
+    ----------
+    pp : scipy.interpolate.PPoly
+        Profile z(y), metres.
+    y_start, y_end : float
+        Range to divide (m), normally the first and last node.
+    min_width : float
+        Narrowest run of one sign kept as a segment (m); see the module
+        docstring.
+    curvature_threshold : float
+        Smallest peak |κ| (1/m) of a run kept as a segment.
+
+    Returns
+    -------
+    Segmentation
+        ``breakpoints`` shape (m + 1,), increasing, including both ends.
+
+    Notes
+    -----
+    With both thresholds 0 this is the literal thesis rule. Noise in
+    measured data needs either larger thresholds or a ``"smoothing"``
+    spline; a segmentation can still fail (give a different number of
+    segments than its neighbours), and :func:`check_segment_counts` then
+    says where.
+    """
+    runs = curvature_runs(pp, y_start, y_end)
+    raw = _segmentation(pp, runs, 0.0, 0.0).breakpoints[1:-1]
+    seg = _segmentation(pp, runs, float(min_width), float(curvature_threshold))
+    return Segmentation(seg.breakpoints, seg.signs, raw)
+
+
+def _mm(values):
+    return "[" + ", ".join(f"{1000 * v:.3f}" for v in values) + "] mm"
+
+
+def check_segment_counts(sections, expected=None):
+    """Check that every section splits into the same number of segments.
+
+    Parameters
+    ----------
+    sections : sequence of ProfileSection
+    expected : int, optional
+        Required count m (the thesis has 3). By default the most common
+        count among the sections.
+
+    Returns
+    -------
+    int
+        The common number of segments.
+
+    Raises
+    ------
+    SegmentationError
+        Listing *every* offending section: its label (or index), S, count,
+        and where its z'' changes sign (after and before suppression).
+    """
+    sections = list(sections)
+    if not sections:
+        raise SegmentationError("no sections given", fix="pass at least one ProfileSection")
+    counts, problems = [], {}
+    for i, sec in enumerate(sections):
+        try:
+            counts.append(sec.n_segments)
+        except SegmentationError as exc:
+            counts.append(None)
+            problems[i] = exc.what
+    if expected is None:
+        tally = Counter(c for c in counts if c is not None)
+        if not tally:
+            expected = None
+        else:
+            expected = max(tally, key=lambda c: (tally[c], c == 3))
+    bad = [i for i, c in enumerate(counts) if c != expected]
+    if not bad:
+        return expected
+    lines = []
+    for i in bad:
+        sec = sections[i]
+        name = sec.label if getattr(sec, "label", None) is not None else i
+        where = f"section {name} at S = {sec.S:.6g} m"
+        src = getattr(sec, "source", None)
+        if src:
+            where += f" ({src})"
+        if i in problems:
+            lines.append(f"{where}: {problems[i]}")
+            continue
+        seg = sec.segmentation
+        lines.append(
+            f"{where}: {counts[i]} segment(s), breakpoints at {_mm(seg.breakpoints[1:-1])}"
+            f", raw sign changes of z'' at {_mm(seg.raw_sign_changes)}"
+        )
+    want = f"{expected}" if expected is not None else "a common number of"
+    raise SegmentationError(
+        f"{len(bad)} of {len(sections)} sections do not split into {want} segments:\n  "
+        + "\n  ".join(lines),
+        fix="smooth noisy sections (spline='smoothing'), raise min_width or curvature_threshold, "
+            "or give those sections explicit breakpoints",
+    )
