@@ -11,5 +11,9 @@ from .splines import SPLINE_KINDS, make_spline  # noqa: F401
 from .rotation import Rx, Ry, Rz, rotation_matrix, rotation_matrix_partials, angles_from_matrix  # noqa: F401
 from .track import Track, TrackCurve, TrackDiagnostics  # noqa: F401
 from .io.track import read_track, write_track  # noqa: F401
+from .profile import ProfileSection  # noqa: F401
+from .segments import check_segment_counts, segment_profile, sign_changes  # noqa: F401
+from .railhead import rail_head  # noqa: F401
+from .io.profiles import read_profiles, write_profiles  # noqa: F401
 
 __version__ = "0.1.0"
