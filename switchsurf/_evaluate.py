@@ -1,0 +1,507 @@
+"""Fast exact evaluation kernels of the switch surface (thesis ch. 3.3).
+
+Everything here works on flat arrays of queries (segment ``j``, parameter
+``t``, position ``S``) and returns *local* derivatives in the track frame,
+
+    D[q, a, b, c] = ∂^(a+b) p_c / ∂t^a ∂S^b  at query q,   p = (y, z),
+
+for a ≤ ``nt`` and b ≤ ``nS``. :mod:`switchsurf.surface` turns them into
+global points, tangents, normals and curvatures. Three exact evaluators:
+
+- :class:`TensorPatch` — longitudinal scheme linear in its data and
+  y-linear parameterisation. Then z_k(y_k(t)) is a polynomial in t between
+  the union of all sections' profile knots mapped to t, and the local point
+  Σ_k L_k(S)·C_k(t) is one polynomial in (t, S) on each cell of that union
+  grid times the section grid: a tensor-product piecewise polynomial. It is
+  built once (Taylor re-expansion of every profile piece, then one
+  contraction with the cardinal functions) and evaluated in O(1) per query,
+  like a B-spline surface.
+- :func:`cardinal_local` — longitudinal scheme linear in its data, any
+  parameterisation: Σ_k L_k^(b)(S)·C_k^(a)(t) with the section nodes C_k(t)
+  evaluated for every section at once (:class:`SectionStack`).
+- :func:`hermite_local` — PCHIP, Akima and makima, which are *not* linear in
+  their data. Each is a cubic Hermite interpolant whose node slopes are
+  formulas in the node values; those formulas (scipy's, reproduced exactly)
+  are evaluated per query, carrying first and second t-derivatives through
+  them by forward differentiation (a 2-jet). Exact, and honest about the
+  non-linearity: where a slope formula switches branch (a sign change of the
+  data differences, Akima's flat-stretch cutoff) the surface is only
+  piecewise smooth in t, as the scheme itself is.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = [
+    "SectionStack",
+    "TensorPatch",
+    "cardinal_local",
+    "hermite_local",
+    "ppoly_eval",
+    "hermite_slopes",
+]
+
+
+# ------------------------------------------------------------------ helpers
+def _horner_derivs(c, dx, nu):
+    """Values and derivatives of local polynomials by repeated Horner.
+
+    Parameters
+    ----------
+    c : ndarray, shape (P, ...)
+        Coefficients in descending powers of ``dx`` (scipy PPoly layout).
+    dx : ndarray, shape (...)
+        Offsets from the pieces' left ends.
+    nu : int
+        Highest derivative wanted.
+
+    Returns
+    -------
+    ndarray, shape (nu + 1, ...)
+        Derivative r at index r.
+    """
+    d = np.zeros((nu + 1,) + np.broadcast_shapes(c.shape[1:], np.shape(dx)))
+    for p in range(c.shape[0]):
+        for r in range(nu, 0, -1):
+            d[r] = d[r] * dx + d[r - 1]
+        d[0] = d[0] * dx + c[p]
+    for r in range(2, nu + 1):
+        d[r] *= math.factorial(r)
+    return d
+
+
+def _power_basis(u, order, nd):
+    """Derivatives of the descending power basis [u^(P-1), ..., u, 1].
+
+    Returns
+    -------
+    ndarray, shape (Q, nd + 1, P)
+        Row a holds d^a/du^a of each power.
+    """
+    P = order
+    out = np.zeros((u.size, nd + 1, P))
+    powers = np.ones((P, u.size))
+    for e in range(1, P):
+        powers[e] = powers[e - 1] * u
+    for a in range(nd + 1):
+        for p in range(P):
+            e = P - 1 - p
+            if e >= a:
+                out[:, a, p] = (math.factorial(e) // math.factorial(e - a)) * powers[e - a]
+    return out
+
+
+def ppoly_eval(pp, x, nu):
+    """Values and derivatives 0..nu of a PPoly with any trailing value shape.
+
+    Uses scipy's interval convention (x in [x_i, x_{i+1}) uses piece i, the
+    end pieces extend outwards).
+
+    Returns
+    -------
+    ndarray, shape (x.size, nu + 1) + pp.c.shape[2:]
+    """
+    x = np.asarray(x, dtype=float).ravel()
+    i = np.clip(np.searchsorted(pp.x, x, side="right") - 1, 0, pp.x.size - 2)
+    c = np.moveaxis(pp.c[:, i], 1, -1)            # (P, ..., Q)
+    d = _horner_derivs(c, x - pp.x[i], nu)        # (nu+1, ..., Q)
+    return np.moveaxis(d, -1, 0)
+
+
+# ------------------------------------------------------------ section stack
+class SectionStack:
+    """All sections' profile splines z_k(y), stacked for joint evaluation.
+
+    Parameters
+    ----------
+    pps : list of scipy.interpolate.PPoly
+        z_k(y) of each section (y increasing), any orders.
+    ends : ndarray, shape (n, m, 2)
+        (y_start, y_end) of every section's segments (m), from
+        ``ProfileSection.segment_ends``.
+    parameterisation : {"y-linear", "arc-length"}
+
+    Notes
+    -----
+    Coefficients are padded to one order and concatenated, so every section
+    is evaluated by one gather and one Horner pass; the interval search runs
+    once per section (a loop over sections, never over queries).
+    """
+
+    def __init__(self, pps, ends, parameterisation="y-linear"):
+        self.n = len(pps)
+        self.order = max(p.c.shape[0] for p in pps)
+        self.knots = [np.asarray(p.x, dtype=float) for p in pps]
+        blocks = []
+        for p in pps:
+            c = np.asarray(p.c, dtype=float)
+            pad = np.zeros((self.order - c.shape[0], c.shape[1]))
+            blocks.append(np.concatenate([pad, c]).T)          # (pieces, P)
+        sizes = [b.shape[0] for b in blocks]
+        self.offsets = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.intp)
+        self.coef = np.concatenate(blocks)                     # (total, P)
+        self.left = np.concatenate([k[:-1] for k in self.knots])
+        self.ends = np.asarray(ends, dtype=float)
+        self.parameterisation = parameterisation
+        if parameterisation == "arc-length":
+            self._prepare_arc_length()
+
+    # z_k(y) and its y-derivatives for every section
+    def z(self, y, nu):
+        """z_k and its y-derivatives at y[k, q].
+
+        Parameters
+        ----------
+        y : ndarray, shape (n, Q)
+        nu : int
+
+        Returns
+        -------
+        ndarray, shape (nu + 1, n, Q)
+        """
+        idx = np.empty(y.shape, dtype=np.intp)
+        for k, x in enumerate(self.knots):
+            idx[k] = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
+        idx += self.offsets[:, None]
+        c = np.moveaxis(self.coef[idx], -1, 0)                 # (P, n, Q)
+        return _horner_derivs(c, y - self.left[idx], nu)
+
+    # --------------------------------------------------------- arc length
+    _GL = np.polynomial.legendre.leggauss(16)
+
+    def _piece_arc(self, k_idx, piece, y):
+        """Arc length from the left knot of ``piece`` to ``y`` (Gauss–Legendre)."""
+        xg, wg = self._GL
+        x0 = self.left[piece]
+        half = 0.5 * (y - x0)
+        u = half[..., None] * (xg + 1.0)                       # (..., G)
+        c = self.coef[piece]                                   # (..., P)
+        dz = np.zeros(u.shape)
+        P = self.order
+        for p in range(P - 1):
+            dz = dz * u + (P - 1 - p) * c[..., p, None]
+        return half * np.sum(wg * np.sqrt(1.0 + dz * dz), axis=-1)
+
+    def _prepare_arc_length(self):
+        # cumulative arc length at each section's knots
+        self.cum = np.zeros(self.coef.shape[0] + self.n)
+        self.cum_off = np.zeros(self.n, dtype=np.intp)
+        pos = 0
+        for k, x in enumerate(self.knots):
+            pieces = self.offsets[k] + np.arange(x.size - 1)
+            arcs = self._piece_arc(k, pieces, x[1:])
+            self.cum_off[k] = pos
+            self.cum[pos : pos + x.size] = np.concatenate([[0.0], np.cumsum(arcs)])
+            pos += x.size
+        self.seg_arc = self.arc(self.ends.reshape(self.n, -1)).reshape(self.ends.shape)
+
+    def arc(self, y):
+        """Arc length Σ_k(y) of each section from its first knot, y shape (n, Q)."""
+        out = np.empty(y.shape)
+        for k, x in enumerate(self.knots):
+            i = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
+            out[k] = self.cum[self.cum_off[k] + i] + self._piece_arc(k, self.offsets[k] + i, y[k])
+        return out
+
+    def nodes(self, seg, t, nt):
+        """Section nodes C_k(t) = (y_k(t), z_k(t)) and their t-derivatives.
+
+        Thesis §3.3: y_k(t) = (1 − t)·y_start + t·y_end (``"y-linear"``), or y
+        such that the arc length from y_start is t times the segment's
+        (``"arc-length"``); z_k(t) = z_k(y_k(t)).
+
+        Parameters
+        ----------
+        seg, t : ndarray, shape (Q,)
+        nt : int, at most 2
+
+        Returns
+        -------
+        ndarray, shape (nt + 1, n, Q, 2)
+        """
+        a = self.ends[:, seg, 0]                               # (n, Q)
+        b = self.ends[:, seg, 1]
+        out = np.zeros((nt + 1, self.n, t.size, 2))
+        if self.parameterisation == "y-linear":
+            y = a + t * (b - a)
+            zd = self.z(y, nt)
+            out[0, ..., 0] = y
+            out[0, ..., 1] = zd[0]
+            if nt >= 1:
+                yt = b - a
+                out[1, ..., 0] = yt
+                out[1, ..., 1] = zd[1] * yt
+            if nt >= 2:
+                out[2, ..., 1] = zd[2] * yt * yt
+            return out
+        sa = self.seg_arc[:, seg, 0]
+        sb = self.seg_arc[:, seg, 1]
+        target = sa + t * (sb - sa)
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        y = a + t * (b - a)
+        for _ in range(60):
+            dz = self.z(y, 1)[1]
+            step = (self.arc(y) - target) / np.sqrt(1.0 + dz * dz)
+            y_new = np.clip(y - step, lo, hi)
+            done = np.all(np.abs(y_new - y) <= 1e-15)
+            y = y_new
+            if done:
+                break
+        zd = self.z(y, 2)
+        out[0, ..., 0] = y
+        out[0, ..., 1] = zd[0]
+        if nt >= 1:
+            g = 1.0 + zd[1] ** 2
+            yt = (sb - sa) / np.sqrt(g)
+            out[1, ..., 0] = yt
+            out[1, ..., 1] = zd[1] * yt
+        if nt >= 2:
+            ytt = -yt * yt * zd[1] * zd[2] / g
+            out[2, ..., 0] = ytt
+            out[2, ..., 1] = zd[2] * yt * yt + zd[1] * ytt
+        return out
+
+
+# ------------------------------------------------------------ tensor patch
+class TensorPatch:
+    """Exact tensor-product piecewise polynomial of a linear scheme, y-linear.
+
+    For segment j, the t-grid T_j is the union of {0, 1} and every section's
+    profile knots mapped to t by t = (y − y_start)/(y_end − y_start). On a
+    T_j interval each z_k(y_k(t)) is a single polynomial piece of z_k,
+    re-expanded in (t − T_i); the cardinal functions L_k(S) are polynomials
+    on each section interval, so Σ_k L_k(S)·z_k(t) is a polynomial of degree
+    (deg z, deg L) on every (t, S) cell. y(t, S) = Y_a(S) + t·Y_d(S) with
+    Y_a = Σ L_k·y_start,k and Y_d = Σ L_k·(y_end,k − y_start,k).
+
+    Parameters
+    ----------
+    stack : SectionStack
+    cardinal : scipy.interpolate.PPoly
+        L_k(S) for all k, ``c`` of shape (R, n − 1, n).
+    """
+
+    def __init__(self, stack, cardinal):
+        self.S_knots = np.asarray(cardinal.x, dtype=float)
+        Lc = np.asarray(cardinal.c, dtype=float)                # (R, nS, n)
+        self.R = Lc.shape[0]
+        self.nS = Lc.shape[1]
+        P = stack.order
+        self.P = P
+        m = stack.ends.shape[1]
+        t_knots, blocks = [], []
+        for j in range(m):
+            a, b = stack.ends[:, j, 0], stack.ends[:, j, 1]
+            taus = [np.array([0.0, 1.0])]
+            for k, x in enumerate(stack.knots):
+                tau = (x - a[k]) / (b[k] - a[k])
+                taus.append(tau[(tau > 0.0) & (tau < 1.0)])
+            T = np.unique(np.concatenate(taus))
+            T0, Tm = T[:-1], 0.5 * (T[:-1] + T[1:])
+            width = b - a
+            y0 = a[:, None] + T0[None, :] * width[:, None]      # (n, U)
+            ym = a[:, None] + Tm[None, :] * width[:, None]
+            idx = np.empty(ym.shape, dtype=np.intp)
+            for k, x in enumerate(stack.knots):
+                idx[k] = np.clip(np.searchsorted(x, ym[k], side="right") - 1, 0, x.size - 2)
+            idx += stack.offsets[:, None]
+            c = np.moveaxis(stack.coef[idx], -1, 0)             # (P, n, U)
+            d = _horner_derivs(c, y0 - stack.left[idx], P - 1)   # (P, n, U), derivative r
+            # coefficient of (t - T_i)^r : z^(r)/r! * width^r; stored descending
+            Zc = np.empty((P, stack.n, T0.size))
+            for r in range(P):
+                Zc[P - 1 - r] = d[r] / math.factorial(r) * width[:, None] ** r
+            # C[u, s, r, p] = Σ_k Lc[r, s, k] Zc[p, k, u]
+            blocks.append(np.einsum("rsk,pku->usrp", Lc, Zc, optimize=True))
+            t_knots.append(T)
+        self.t_knots = t_knots
+        sizes = [T.size - 1 for T in t_knots]
+        # layout (P, R, cells): a gather yields contiguous (P, R, Q) blocks for Horner
+        self.coef = np.ascontiguousarray(
+            np.concatenate([blk.reshape(-1, self.R, P) for blk in blocks]).transpose(2, 1, 0))
+        # one sorted key array over all segments: t + 2j (see evaluate)
+        self._keys = np.concatenate([T[:-1] + 2.0 * j for j, T in enumerate(t_knots)])
+        self._t_left = np.concatenate([T[:-1] for T in t_knots])
+        self._first = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.intp)
+        self._last = self._first + np.asarray(sizes) - 1
+        ya = stack.ends[:, :, 0]
+        yd = stack.ends[:, :, 1] - stack.ends[:, :, 0]
+        self.m = m
+        # (2, R, nS·m): Y_a and Y_d of every (S-interval, segment)
+        self.ycoef = np.ascontiguousarray(
+            np.einsum("rsk,kjw->wrsj", Lc, np.stack([ya, yd], axis=-1)).reshape(2, self.R, -1))
+
+    @property
+    def n_coefficients(self):
+        """Number of stored polynomial coefficients of z (for size comparisons)."""
+        return self.coef.size
+
+    def evaluate(self, seg, t, S, nt, nS):
+        """Local derivatives D[q, a, b, c] for a ≤ nt, b ≤ nS (see module doc).
+
+        The t-interval is found by one search in the keys t + 2j of all
+        segments; floating-point rounding of t + 2j is monotone, so a query
+        can only land in the neighbouring cell when it is within 4e-16 of a
+        knot, where the neighbouring polynomial agrees to rounding.
+        """
+        pos = np.searchsorted(self._keys, t + 2.0 * seg, side="right") - 1
+        pos = np.clip(pos, self._first[seg], self._last[seg])
+        iS = np.clip(np.searchsorted(self.S_knots, S, side="right") - 1, 0, self.nS - 1)
+        cell = pos * self.nS + iS
+        C = self.coef[:, :, cell]                                 # (P, R, Q)
+        du = t - self._t_left[pos]
+        dv = S - self.S_knots[iS]
+        # Horner in S (over r) for every t-power, then in t (over p)
+        CS = _horner_derivs(C.transpose(1, 0, 2), dv, nS)         # (nS+1, P, Q)
+        Z = _horner_derivs(CS.transpose(1, 0, 2), du, nt)         # (nt+1, nS+1, Q)
+        Y = _horner_derivs(self.ycoef[:, :, iS * self.m + seg].transpose(1, 0, 2), dv, nS)  # (nS+1, 2, Q)
+        out = np.empty((nt + 1, nS + 1, 2, t.size))
+        out[:, :, 1] = Z
+        out[0, :, 0] = Y[:, 0] + t * Y[:, 1]
+        if nt >= 1:
+            out[1, :, 0] = Y[:, 1]
+        if nt >= 2:
+            out[2:, :, 0] = 0.0
+        return out.transpose(3, 0, 1, 2)
+
+
+# ------------------------------------------------------- cardinal evaluation
+def cardinal_local(stack, cardinal, seg, t, S, nt, nS):
+    """Σ_k L_k^(b)(S) · C_k^(a)(t): exact for schemes linear in their data.
+
+    Returns
+    -------
+    ndarray, shape (Q, nt + 1, nS + 1, 2)
+    """
+    C = stack.nodes(seg, t, nt)                    # (nt+1, n, Q, 2)
+    L = ppoly_eval(cardinal, S, nS)                # (Q, nS+1, n)
+    return np.einsum("qbk,akqc->qabc", L, C)
+
+
+# ----------------------------------------------------- Hermite (non-linear)
+# A 2-jet is an array whose axis 0 holds (value, d/dt, d²/dt²).
+def _jmul(a, b):
+    return np.stack([a[0] * b[0], a[1] * b[0] + a[0] * b[1], a[2] * b[0] + 2 * a[1] * b[1] + a[0] * b[2]])
+
+
+def _jdiv(a, b):
+    q0 = a[0] / b[0]
+    q1 = (a[1] - q0 * b[1]) / b[0]
+    q2 = (a[2] - 2 * q1 * b[1] - q0 * b[2]) / b[0]
+    return np.stack([q0, q1, q2])
+
+
+def _jrecip(b):
+    return _jdiv(np.stack([np.ones_like(b[0]), np.zeros_like(b[0]), np.zeros_like(b[0])]), b)
+
+
+def _jabs(a):
+    return np.sign(a[0]) * a
+
+
+def _pad_jet(J, nt):
+    """Extend a jet with fewer orders to the full (value, d1, d2) with zeros."""
+    if J.shape[0] == 3:
+        return J
+    return np.concatenate([J, np.zeros((3 - J.shape[0],) + J.shape[1:])])
+
+
+def _pchip_edge(h0, h1, m0, m1):
+    d = (((2 * h0 + h1) * m0) - h0 * m1) / (h0 + h1)
+    mask = np.sign(d[0]) != np.sign(m0[0])
+    mask2 = (np.sign(m0[0]) != np.sign(m1[0])) & (np.abs(d[0]) > 3.0 * np.abs(m0[0]))
+    mmm = ~mask & mask2
+    d = np.where(mask, 0.0, d)
+    return np.where(mmm, 3.0 * m0, d)
+
+
+def hermite_slopes(kind, x, J):
+    """Node slopes of scipy's PCHIP / Akima / makima as 2-jets in t.
+
+    Parameters
+    ----------
+    kind : {"pchip", "akima", "makima"}
+    x : ndarray, shape (n,)
+        Node abscissae S_k.
+    J : ndarray, shape (3, n, ...)
+        Node values as 2-jets (value, d/dt, d²/dt²).
+
+    Returns
+    -------
+    ndarray, shape (3, n, ...)
+        Slopes dp/dS at the nodes, as 2-jets; the same formulas as
+        ``scipy.interpolate.PchipInterpolator._find_derivatives`` and
+        ``Akima1DInterpolator.__init__``, branch for branch.
+    """
+    n = x.size
+    extra = (None,) * (J.ndim - 2)
+    h = np.diff(x)[(slice(None),) + extra]                 # (n-1, 1...)
+    m = (J[:, 1:] - J[:, :-1]) / h                          # (3, n-1, ...)
+    if n == 2:
+        return np.stack([m[:, 0], m[:, 0]], axis=1)
+    if kind == "pchip":
+        hk = h
+        smk = np.sign(m[0])
+        cond = (smk[1:] != smk[:-1]) | (m[0, 1:] == 0) | (m[0, :-1] == 0)
+        w1 = 2 * hk[1:] + hk[:-1]
+        w2 = hk[1:] + 2 * hk[:-1]
+        safe = np.where(m[0] == 0, 1.0, m)                  # 1/0 only where discarded
+        whmean = (w1 * _jrecip(safe[:, :-1]) + w2 * _jrecip(safe[:, 1:])) / (w1 + w2)
+        inner = np.where(cond, 0.0, _jrecip(np.where(cond, 1.0, whmean)))
+        d0 = _pchip_edge(hk[0], hk[1], m[:, 0], m[:, 1])
+        d1 = _pchip_edge(hk[-1], hk[-2], m[:, -1], m[:, -2])
+        return np.concatenate([d0[:, None], inner, d1[:, None]], axis=1)
+    # Akima / makima: slopes extended by two on each side
+    mm = np.empty((3, n + 3) + J.shape[2:])
+    mm[:, 2:-2] = m
+    mm[:, 1] = 2.0 * mm[:, 2] - mm[:, 3]
+    mm[:, 0] = 2.0 * mm[:, 1] - mm[:, 2]
+    mm[:, -2] = 2.0 * mm[:, -3] - mm[:, -4]
+    mm[:, -1] = 2.0 * mm[:, -2] - mm[:, -3]
+    fill = 0.5 * (mm[:, 3:] + mm[:, :-3])
+    dm = _jabs(mm[:, 1:] - mm[:, :-1])
+    if kind == "makima":
+        pm = _jabs(mm[:, 1:] + mm[:, :-1])
+        f1 = dm[:, 2:] + 0.5 * pm[:, 2:]
+        f2 = dm[:, :-2] + 0.5 * pm[:, :-2]
+    else:
+        f1 = dm[:, 2:]
+        f2 = dm[:, :-2]
+    f12 = f1 + f2
+    # scipy compares with the largest f12 of the whole fit (one column here)
+    ok = f12[0] > 1e-9 * np.max(f12[0], axis=0, keepdims=True)
+    safe = np.where(ok, f12, 1.0)
+    slope = mm[:, 1:-2] + _jmul(_jdiv(f2, safe), mm[:, 2:-1] - mm[:, 1:-2])
+    return np.where(ok, slope, fill)
+
+
+def hermite_local(kind, stack, S_nodes, seg, t, S, nt, nS):
+    """Local derivatives of the non-linear schemes, per query (see module doc).
+
+    The cubic Hermite form on the interval [S_i, S_i+1] containing S:
+    p = h00·C_i + h·h10·m_i + h01·C_i+1 + h·h11·m_i+1 with u = (S − S_i)/h.
+
+    Returns
+    -------
+    ndarray, shape (Q, nt + 1, nS + 1, 2)
+    """
+    C = _pad_jet(stack.nodes(seg, t, min(nt, 2)), 2)       # (3, n, Q, 2)
+    M = hermite_slopes(kind, S_nodes, C)                   # (3, n, Q, 2)
+    Q = t.size
+    i = np.clip(np.searchsorted(S_nodes, S, side="right") - 1, 0, S_nodes.size - 2)
+    h = S_nodes[i + 1] - S_nodes[i]
+    u = (S - S_nodes[i]) / h
+    q = np.arange(Q)
+    c0, c1 = C[:, i, q], C[:, i + 1, q]                    # (3, Q, 2)
+    m0, m1 = M[:, i, q] * h[:, None], M[:, i + 1, q] * h[:, None]
+    # Hermite basis in descending powers of u, times coefficient jets
+    B = _power_basis(u, 4, nS)                             # (Q, nS+1, 4) of u^3..1
+    a3 = 2 * c0 + m0 - 2 * c1 + m1
+    a2 = -3 * c0 - 2 * m0 + 3 * c1 - m1
+    coeff = np.stack([a3, a2, m0, c0], axis=-1)            # (3, Q, 2, 4)
+    scale = h[:, None] ** -np.arange(nS + 1)               # (Q, nS+1)
+    val = np.einsum("aqcp,qbp->qabc", coeff[: nt + 1], B) * scale[:, None, :, None]
+    return val

@@ -1,0 +1,194 @@
+"""Meshes of a switch surface and the files ParaView and Blender open.
+
+:func:`surface_mesh` samples every segment of a
+:class:`~switchsurf.surface.SwitchSurface` on a (S, t) grid and joins the
+samples into quadrilaterals; the writers put a mesh into
+
+- Wavefront OBJ (``.obj``) with vertex normals and one group per segment
+  (``g segment_I`` ...), which Blender, MeshLab and ParaView read;
+- legacy VTK polydata (``.vtk``, ASCII) with point normals and a cell field
+  ``segment``, which ParaView reads;
+- CSV points (``.csv``): one row per sample, ``segment,t,S,x,y,z,nx,ny,nz``
+  (plus the track-frame ``y_local,z_local``).
+
+Neighbouring segments do not share vertices: each keeps its own normals, so
+a crease at a join (see :meth:`SwitchSurface.join_creases`) is shown as it is.
+Coordinates are global, in metres.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import SwitchSurfError
+from .surface import segment_name
+
+__all__ = ["Mesh", "surface_mesh", "write_obj", "write_vtk", "write_csv", "write_mesh"]
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A quadrilateral surface mesh.
+
+    Attributes
+    ----------
+    vertices : ndarray, shape (V, 3)
+        Global points (m).
+    normals : ndarray, shape (V, 3)
+        Unit normals at the vertices, away from the material.
+    faces : ndarray of int, shape (F, 4)
+        0-based vertex indices of each quadrilateral, counter-clockwise seen
+        from the side the normals point to.
+    face_segment : ndarray of int, shape (F,)
+        Segment number of each face.
+    vertex_segment, vertex_t, vertex_S : ndarray, shape (V,)
+        Segment, t and S (m) of each vertex.
+    local : ndarray, shape (V, 2)
+        (y, z) of each vertex in the track frame (m).
+    """
+
+    vertices: np.ndarray
+    normals: np.ndarray
+    faces: np.ndarray
+    face_segment: np.ndarray
+    vertex_segment: np.ndarray
+    vertex_t: np.ndarray
+    vertex_S: np.ndarray
+    local: np.ndarray
+
+    @property
+    def n_vertices(self):
+        return self.vertices.shape[0]
+
+    @property
+    def n_faces(self):
+        return self.faces.shape[0]
+
+
+def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
+    """Sample a surface on a grid per segment and mesh it.
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    n_t : int
+        Samples across each segment (>= 2).
+    n_S : int
+        Samples along the track over ``surface.S_range`` (>= 2), unless S is given.
+    S : array_like, shape (n_S,), optional
+        Explicit, increasing track positions (m).
+    segments : sequence of int, optional
+        Segments to include (default all).
+
+    Returns
+    -------
+    Mesh
+        Vertices ordered by segment, then S, then t.
+    """
+    if int(n_t) < 2 or (S is None and int(n_S) < 2):
+        raise SwitchSurfError(f"a mesh needs at least 2 samples each way, got n_t = {n_t}, n_S = {n_S}",
+                              fix="choose n_t >= 2 and n_S >= 2")
+    g = surface.grid(n_t=n_t, n_S=n_S, S=S, segments=segments)
+    m, ns, nt = g.points.shape[:3]
+    segs = np.arange(surface.n_segments) if segments is None else np.asarray(segments, dtype=np.intp)
+    idx = np.arange(m * ns * nt).reshape(m, ns, nt)
+    # quad (S_i, t_j) -> (S_i, t_j+1) -> (S_i+1, t_j+1) -> (S_i+1, t_j); flip where the
+    # orientation of the segment makes that clockwise seen from the normal side
+    a, b = idx[:, :-1, :-1], idx[:, :-1, 1:]
+    c, d = idx[:, 1:, 1:], idx[:, 1:, :-1]
+    quads = np.stack([a, b, c, d], axis=-1)                      # (m, ns-1, nt-1, 4)
+    P = g.points.reshape(-1, 3)
+    N = g.normals.reshape(-1, 3)
+    for i in range(m):
+        q = quads[i].reshape(-1, 4)
+        e1 = P[q[:, 1]] - P[q[:, 0]]
+        e2 = P[q[:, 3]] - P[q[:, 0]]
+        facing = np.einsum("qi,qi->q", np.cross(e1, e2), N[q[:, 0]])
+        if np.median(facing) < 0:
+            quads[i] = quads[i][..., ::-1]
+    faces = quads.reshape(-1, 4)
+    shape = (m, ns, nt)
+    return Mesh(
+        vertices=P, normals=N, faces=faces,
+        face_segment=np.repeat(segs, (ns - 1) * (nt - 1)),
+        vertex_segment=np.broadcast_to(segs[:, None, None], shape).ravel().copy(),
+        vertex_t=np.broadcast_to(g.t[None, None, :], shape).ravel().copy(),
+        vertex_S=np.broadcast_to(g.S[None, :, None], shape).ravel().copy(),
+        local=g.local.reshape(-1, 2),
+    )
+
+
+def _fmt(a):
+    return " ".join(repr(float(v)) for v in a)
+
+
+def write_obj(path, mesh, *, name="switch_surface"):
+    """Write a mesh as Wavefront OBJ with vertex normals, one group per segment.
+
+    Numbers are written with full precision (``repr``), so reading back gives
+    the same values.
+    """
+    path = pathlib.Path(path)
+    lines = [f"# switchsurf surface mesh: {mesh.n_vertices} vertices, {mesh.n_faces} quads, metres",
+             f"o {name}"]
+    lines += [f"v {_fmt(v)}" for v in mesh.vertices]
+    lines += [f"vn {_fmt(n)}" for n in mesh.normals]
+    for s in np.unique(mesh.face_segment):
+        lines.append(f"g segment_{segment_name(int(s))}")
+        for f in mesh.faces[mesh.face_segment == s] + 1:
+            lines.append("f " + " ".join(f"{i}//{i}" for i in f))
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def write_vtk(path, mesh, *, title="switchsurf surface mesh"):
+    """Write a mesh as legacy ASCII VTK polydata with normals and a segment field."""
+    path = pathlib.Path(path)
+    V, F = mesh.n_vertices, mesh.n_faces
+    lines = ["# vtk DataFile Version 3.0", title[:255], "ASCII", "DATASET POLYDATA",
+             f"POINTS {V} double"]
+    lines += [_fmt(v) for v in mesh.vertices]
+    lines.append(f"POLYGONS {F} {5 * F}")
+    lines += ["4 " + " ".join(str(int(i)) for i in f) for f in mesh.faces]
+    lines.append(f"CELL_DATA {F}")
+    lines += ["SCALARS segment int 1", "LOOKUP_TABLE default"]
+    lines += [str(int(s)) for s in mesh.face_segment]
+    lines.append(f"POINT_DATA {V}")
+    lines.append("NORMALS normals double")
+    lines += [_fmt(n) for n in mesh.normals]
+    lines += ["SCALARS S double 1", "LOOKUP_TABLE default"]
+    lines += [repr(float(s)) for s in mesh.vertex_S]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+CSV_COLUMNS = ("segment", "t", "S", "x", "y", "z", "nx", "ny", "nz", "y_local", "z_local")
+
+
+def write_csv(path, mesh):
+    """Write the mesh vertices as CSV points with a header row (see module doc)."""
+    path = pathlib.Path(path)
+    cols = np.column_stack([mesh.vertex_segment, mesh.vertex_t, mesh.vertex_S, mesh.vertices,
+                            mesh.normals, mesh.local])
+    with open(path, "w") as fh:
+        fh.write("# switchsurf surface points, metres; segment 0 is segment I\n")
+        fh.write(",".join(CSV_COLUMNS) + "\n")
+        for row in cols:
+            fh.write(str(int(row[0])) + "," + ",".join(repr(float(v)) for v in row[1:]) + "\n")
+    return path
+
+
+_WRITERS = {".obj": write_obj, ".vtk": write_vtk, ".csv": write_csv}
+
+
+def write_mesh(path, mesh):
+    """Write a mesh in the format named by the file's extension (.obj, .vtk, .csv)."""
+    ext = pathlib.Path(os.fspath(path)).suffix.lower()
+    if ext not in _WRITERS:
+        raise SwitchSurfError(f"cannot tell the mesh format from {os.fspath(path)!r}",
+                              file=path, fix="name the file .obj, .vtk or .csv")
+    return _WRITERS[ext](path, mesh)
