@@ -11,7 +11,8 @@ from importlib import resources
 
 import numpy as np
 
-__all__ = ["load", "load_track", "track_path", "track_summary", "run"]
+__all__ = ["load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
+           "track_summary", "run"]
 
 
 def _data(name):
@@ -21,6 +22,38 @@ def _data(name):
 def track_path():
     """Path of the bundled demo track file."""
     return pathlib.Path(str(_data("demo_track.csv")))
+
+
+def switch_path():
+    """Path of the bundled demo switch profiles (right rail)."""
+    return pathlib.Path(str(_data("demo_switch.csv")))
+
+
+def load_sections(spline="cubic", **options):
+    """The demo switch's profile sections (right rail, S = 4 … 26 m).
+
+    ``spline`` and ``options`` are passed to :func:`~switchsurf.read_profiles`.
+    """
+    from .io.profiles import read_profiles
+
+    return read_profiles(switch_path(), spline=spline, **options)
+
+
+def load_end_profiles(spline="cubic"):
+    """(incoming, outgoing): the stock rail alone before the toe and the full blade beyond."""
+    from .io.profiles import read_profiles
+
+    return tuple(read_profiles(pathlib.Path(str(_data(n))), spline=spline)[0]
+                 for n in ("demo_incoming.csv", "demo_outgoing.csv"))
+
+
+def load(spline="cubic", **options):
+    """(track, sections) of the bundled demo switch.
+
+    ``sections`` lie along ``track.right``; see ``scripts/make_demo_switch.py``
+    for what their numbers are based on.
+    """
+    return load_track(), load_sections(spline, **options)
 
 
 def load_track():
@@ -65,6 +98,21 @@ def _print_track(summary):
               f"curvature {d.max_curvature:.1e} 1/m: {'ok' if d.ok else 'FAILED'}")
 
 
+def _print_sections(sections):
+    from .segments import ROMAN
+
+    print(f"demo switch: {len(sections)} sections on the {sections[0].curve} rail, "
+          f"S = {sections[0].S:.2f} … {sections[-1].S:.2f} m")
+    print("  S (m)   segments  breakpoints y (mm)                       crown of I (mm)")
+    for sec in sections:
+        a, b = sec.segment_ends(0)
+        yy = np.linspace(min(a, b), max(a, b), 401)
+        crown = 1000 * float(np.max(sec.z(yy)))
+        bp = " ".join(f"{1000 * v:8.2f}" for v in sec.breakpoints)
+        names = "".join(ROMAN[j] + ("," if j < sec.n_segments - 1 else "") for j in range(sec.n_segments))
+        print(f"  {sec.S:6.2f}  {names:9s} {bp:40s} {crown:8.2f}")
+
+
 def run(out_dir="demo-output"):
     """The main job: print the demo's key numbers and write its figures to ``out_dir``.
 
@@ -81,11 +129,16 @@ def run(out_dir="demo-output"):
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = {}
-    track = load_track()
+    track, sections = load()
     _print_track(track_summary(track))
     fig = plotting.plot_track(track)
     written["track"] = out / "track_plan_elevation.png"
     fig.savefig(written["track"], dpi=120)
+
+    _print_sections(sections)
+    fig = plotting.plot_sections(sections, offset=-6e-3)
+    written["sections"] = out / "sections_segments.png"
+    fig.savefig(written["sections"], dpi=120)
     for path in written.values():
         print(f"wrote {path}")
     return written

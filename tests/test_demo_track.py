@@ -67,3 +67,14 @@ def test_rail_frames_follow_their_own_curve():
         fd = (cv.position(s + h) - cv.position(s - h)) / (2 * h)
         ex = cv.frame(s)[:, :, 0]
         assert np.abs(fd - ex).max() < 3e-5
+
+
+def test_demo_load_gives_track_and_right_rail_sections():
+    from switchsurf import demo
+
+    track, sections = demo.load()
+    assert all(sec.curve == "right" for sec in sections)
+    lo, hi = track.right.S_range
+    assert all(lo < sec.S < hi for sec in sections)
+    incoming, outgoing = demo.load_end_profiles()
+    assert incoming.S < sections[0].S and outgoing.S > sections[-1].S
