@@ -330,10 +330,10 @@ class SwitchSurface:
         if np.any(bad):
             s = float(S[bad][0])
             if self.ends == "error" and np.isfinite(s) and self.curve.S_range[0] <= s <= self.curve.S_range[1]:
-                raise DomainError(f"S = {s:.6g} m is outside the sections, which cover [{lo:.6g}, {hi:.6g}] m, "
+                raise DomainError(f"S is outside the sections, which cover [{lo:.6g}, {hi:.6g}] m, "
                                   "and this surface was built with ends='error'", S=s,
                                   fix="query between the first and last section, or build with ends='sweep'")
-            raise DomainError(f"S = {s:.6g} m is outside the track curve, which covers [{lo:.6g}, {hi:.6g}] m",
+            raise DomainError(f"S is outside the track curve, which covers [{lo:.6g}, {hi:.6g}] m",
                               S=s, fix="query within the surface's S_range, or extend the track data")
         return np.clip(S, lo, hi)
 
