@@ -1,0 +1,32 @@
+"""Where the CONTACT switch-and-crossing data are: the shipped copy, else ../shared."""
+
+import pathlib
+
+import pytest
+
+import switchsurf
+
+SHIPPED = pathlib.Path(switchsurf.__file__).resolve().parent / "data" / "contact"
+SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared" / "data" / "contact"
+
+#: (slices file, slices, features) of every shared set
+SETS = {
+    "cross_nose.slcs": (21, 5),
+    "wing_rail.slcs": (21, 5),
+    "cross+wing.slcs": (21, 10),
+    "uk_interrupt_v1.slcs": (20, 7),
+    "uk_interrupt_v2.slcs": (20, 11),
+}
+
+
+def contact_dir():
+    """The data folder, preferring the copy shipped in the package; skip when neither exists."""
+    for d in (SHIPPED, SHARED):
+        if (d / "cross_nose.slcs").is_file():
+            return d
+    pytest.skip(f"CONTACT data absent: neither {SHIPPED} nor {SHARED} holds cross_nose.slcs")
+
+
+def scale_for(name):
+    """profile_scale that states the unit of a set's profiles (the UK slices are metres)."""
+    return 1000.0 if name.startswith("uk_") else None
