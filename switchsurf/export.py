@@ -170,12 +170,15 @@ CSV_COLUMNS = ("segment", "t", "S", "x", "y", "z", "nx", "ny", "nz", "y_local", 
 
 
 def write_csv(path, mesh):
-    """Write the mesh vertices as CSV points with a header row (see module doc)."""
+    """Write the mesh vertices as CSV points (m) with one header row (see module doc).
+
+    No comment lines, so spreadsheet programs and ParaView's CSV reader take
+    the first row as column names. Segment 0 is the thesis's segment I.
+    """
     path = pathlib.Path(path)
     cols = np.column_stack([mesh.vertex_segment, mesh.vertex_t, mesh.vertex_S, mesh.vertices,
                             mesh.normals, mesh.local])
     with open(path, "w") as fh:
-        fh.write("# switchsurf surface points, metres; segment 0 is segment I\n")
         fh.write(",".join(CSV_COLUMNS) + "\n")
         for row in cols:
             fh.write(str(int(row[0])) + "," + ",".join(repr(float(v)) for v in row[1:]) + "\n")
