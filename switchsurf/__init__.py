@@ -16,4 +16,9 @@ from .segments import check_segment_counts, segment_profile, sign_changes  # noq
 from .railhead import rail_head  # noqa: F401
 from .io.profiles import read_profiles, write_profiles  # noqa: F401
 
+from .io.contact import read_slcs, read_prr, read_ban, read_txt, read_profile as read_contact_profile  # noqa: F401
+from .io.contact import write_slcs, write_prr  # noqa: F401
+from .slices import SliceSet, read_slices  # noqa: F401
+from .parts import PartsSurface  # noqa: F401
+
 __version__ = "0.1.0"
