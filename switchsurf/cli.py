@@ -33,6 +33,107 @@ def _parser():
 _REGISTRY = []
 
 
+# --------------------------------------------------------------- build
+class _Progress:
+    """Step messages on stderr, shown only once a job has taken more than a moment (0.5 s)."""
+
+    def __init__(self, prefix, delay=0.5):
+        import threading
+
+        self.prefix, self.current, self.verbose = prefix, None, False
+        self._lock = threading.Lock()
+        self._timer = threading.Timer(delay, self._wake)
+        self._timer.daemon = True
+        self._timer.start()
+
+    def _say(self, message):
+        print(f"{self.prefix}: {message} ...", file=sys.stderr, flush=True)
+
+    def _wake(self):
+        with self._lock:
+            self.verbose = True
+            if self.current:
+                self._say(self.current)
+
+    def __call__(self, message):
+        with self._lock:
+            self.current = message
+            if self.verbose:
+                self._say(message)
+
+    def done(self):
+        self._timer.cancel()
+
+
+def _build(args):
+    """``switchsurf build TRACK PROFILES --curve right --out FILE``: surface to a mesh file."""
+    import time
+
+    from .export import surface_mesh, write_mesh
+    from .io.profiles import read_profiles
+    from .io.track import read_track
+    from .surface import SwitchSurface
+
+    import pathlib
+
+    from .export import MESH_FORMATS
+
+    if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
+        raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
+                              fix="name the output file .obj, .vtk or .csv")
+    start = time.perf_counter()
+    progress = _Progress("switchsurf build")
+    progress(f"reading track {args.track}")
+    track = read_track(args.track)
+    progress(f"reading profiles {args.profiles}")
+    sections = read_profiles(args.profiles, spline=args.profile_spline)
+    declared = {s.curve for s in sections if s.curve is not None}
+    name = args.curve or (declared.pop() if len(declared) == 1 else "right")
+    for k, sec in enumerate(sections):
+        progress(f"segmenting section {k + 1}/{len(sections)} (S = {sec.S:.3f} m)")
+        sec.breakpoints
+    progress(f"building the surface on the {name} curve from {len(sections)} sections")
+    surface = SwitchSurface(track[name], sections, longitudinal=args.longitudinal,
+                            parameterisation=args.parameterisation, ends=args.ends)
+    progress(f"evaluating a {args.n_S} x {args.n_t} mesh per segment")
+    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
+    progress(f"writing {args.out}")
+    write_mesh(args.out, mesh)
+    progress.done()
+    angle, join, S = surface.max_crease()
+    print(f"wrote {args.out}: {mesh.n_vertices} vertices, {mesh.n_faces} quads, {surface.n_segments} segments, "
+          f"S = {surface.S_range[0]:.3f}..{surface.S_range[1]:.3f} m, largest join crease "
+          f"{angle * 180 / 3.141592653589793:.3f} deg ({time.perf_counter() - start:.2f} s)")
+    return 0
+
+
+def _register_build(sub):
+    from .splines import SPLINE_KINDS
+
+    b = sub.add_parser("build", help="build a switch surface from track and profile files and write a mesh",
+                       description="Build the switch surface (thesis ch. 3) from a native track file and a "
+                                   "native profile file, and write it as OBJ (with normals), legacy VTK or "
+                                   "CSV points, chosen by the extension of --out.")
+    b.add_argument("track", help="native track file (switchsurf-track)")
+    b.add_argument("profiles", help="native profile file (switchsurf-profiles)")
+    b.add_argument("--curve", choices=("left", "right"), default=None,
+                   help="track curve the sections lie on (default: as declared in the profile file)")
+    b.add_argument("--out", required=True, help="output mesh: .obj, .vtk or .csv")
+    b.add_argument("--longitudinal", default="cubic", choices=SPLINE_KINDS,
+                   help="spline in S through the section nodes (default cubic)")
+    b.add_argument("--profile-spline", default="cubic", choices=SPLINE_KINDS,
+                   help="spline z(y) of every section (default cubic)")
+    b.add_argument("--parameterisation", default="y-linear", choices=("y-linear", "arc-length"))
+    b.add_argument("--ends", default="sweep", choices=("sweep", "error"),
+                   help="beyond the first and last section: swept end profiles (default) or nothing")
+    b.add_argument("--n-t", type=int, default=21, help="mesh points across each segment (default 21)")
+    b.add_argument("--n-S", type=int, default=301, help="mesh points along the track (default 301)")
+    b.set_defaults(func=_build)
+
+
+_REGISTRY.append(_register_build)
+
+
 def main(argv=None):
     """Entry point; returns the process exit code."""
     args = _parser().parse_args(argv)

@@ -27,7 +27,7 @@ import numpy as np
 from .errors import SwitchSurfError
 from .surface import segment_name
 
-__all__ = ["Mesh", "surface_mesh", "write_obj", "write_vtk", "write_csv", "write_mesh"]
+__all__ = ["Mesh", "surface_mesh", "write_obj", "write_vtk", "write_csv", "write_mesh", "MESH_FORMATS"]
 
 
 @dataclass(frozen=True)
@@ -186,6 +186,9 @@ def write_csv(path, mesh):
 
 
 _WRITERS = {".obj": write_obj, ".vtk": write_vtk, ".csv": write_csv}
+
+#: File extensions :func:`write_mesh` understands.
+MESH_FORMATS = tuple(_WRITERS)
 
 
 def write_mesh(path, mesh):

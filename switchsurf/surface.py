@@ -217,10 +217,12 @@ class SwitchSurface:
         wrong = [(i, s) for i, s in enumerate(sections)
                  if name is not None and getattr(s, "curve", None) is not None and s.curve != name]
         if wrong:
-            listing = "; ".join(f"section {i} at S = {float(s.S):.6g} m belongs to the {s.curve} curve"
-                                for i, s in wrong)
+            if len(wrong) == len(sections) and len({s.curve for _, s in wrong}) == 1:
+                listing = f"all {len(sections)} sections belong to the {wrong[0][1].curve} curve"
+            else:
+                listing = "; ".join(f"section {i} at S = {float(s.S):.6g} m belongs to the {s.curve} curve"
+                                    for i, s in wrong)
             raise SurfaceError(f"sections of a different track curve than the {name} curve: {listing}",
-                               section=wrong[0][0], S=float(wrong[0][1].S),
                                fix=f"use the track's {wrong[0][1].curve} curve for these sections, "
                                    "or the sections measured on this curve")
 
