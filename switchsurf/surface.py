@@ -223,6 +223,7 @@ class SwitchSurface:
                 listing = "; ".join(f"section {i} at S = {float(s.S):.6g} m belongs to the {s.curve} curve"
                                     for i, s in wrong)
             raise SurfaceError(f"sections of a different track curve than the {name} curve: {listing}",
+                               section=wrong[0][0], S=float(wrong[0][1].S),
                                fix=f"use the track's {wrong[0][1].curve} curve for these sections, "
                                    "or the sections measured on this curve")
 
