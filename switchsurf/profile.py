@@ -25,7 +25,9 @@ kind               continuity  overshoot  through nodes  fewest nodes
 data; the C¹ kinds have a z'' that jumps at nodes (sign changes can sit on
 a node); ``linear`` has z'' = 0 and cannot be segmented by curvature;
 ``smoothing`` trades passing through the nodes for suppressing noise, with
-``lam`` in m³ (it weighs ∫z''² dy, in 1/m, against squared residuals, in m²).
+``lam`` in m³ (it weighs ∫z''² dy, in 1/m, against squared residuals, in m²);
+``lam=None`` chooses it by generalised cross-validation (:func:`gcv_lam`),
+and the chosen value is kept in ``sec.lam``.
 
 Segment numbering
 -----------------
@@ -45,16 +47,54 @@ import functools
 import numbers
 
 import numpy as np
+from scipy import interpolate, optimize
 
 from .errors import DomainError, ProfileError, SegmentationError
 from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, ROMAN, Segmentation,
                        segment_profile)
 from .splines import MIN_NODES, check_kind, make_spline
 
-__all__ = ["ProfileSection", "CURVES"]
+__all__ = ["ProfileSection", "CURVES", "gcv_lam"]
 
 #: Track curves a section may belong to.
 CURVES = ("left", "right")
+
+
+def gcv_lam(y, z):
+    """Smoothing parameter lam (m³) minimising generalised cross-validation.
+
+    GCV(lam) = n·‖(I − H)z‖² / tr(I − H)², with H the hat matrix of the
+    smoothing spline (Craven & Wahba's criterion, the one scipy uses). scipy's
+    own search looks for lam on the linear interval (0, n), which misses the
+    optimum by orders of magnitude when y is in metres (the optimum is then
+    near h³ for node spacing h, ~1e-10 m³); here the search runs over
+    log10(lam) in h³·10^[−8, 8]: a grid of 33 values, then Brent's method
+    between the grid neighbours of the best.
+
+    Parameters
+    ----------
+    y, z : ndarray, shape (n,)
+        Nodes (m), y strictly increasing.
+
+    Returns
+    -------
+    float
+    """
+    n = y.size
+    eye = np.eye(n)
+
+    def gcv(log_lam):
+        hat = interpolate.make_smoothing_spline(y, eye, lam=10.0 ** log_lam)(y)
+        resid = z - hat @ z
+        return n * float(resid @ resid) / (n - float(np.trace(hat))) ** 2
+
+    centre = 3 * np.log10(np.mean(np.diff(y)))
+    grid = centre + np.linspace(-8, 8, 33)
+    vals = np.array([gcv(g) for g in grid])
+    k = int(np.argmin(vals))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    best = optimize.minimize_scalar(gcv, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3})
+    return float(10.0 ** (best.x if best.fun < vals[k] else grid[k]))
 
 
 class NodeHeights(np.ndarray):
@@ -125,7 +165,8 @@ class ProfileSection:
         (from the gauge side outward; see the module docstring).
     lam : float, optional
         Smoothing parameter of ``spline="smoothing"`` (m³, >= 0); ``None``
-        chooses it by generalised cross-validation.
+        chooses it by generalised cross-validation (:func:`gcv_lam`) and
+        stores the choice in the attribute ``lam``.
     end_slopes : (float, float), optional
         End slopes dz/dy of ``spline="cubic-clamped"`` (default 0, 0).
     breakpoints : array_like, optional
@@ -235,14 +276,16 @@ class ProfileSection:
             if not (isinstance(v, numbers.Real) and np.isfinite(v) and v >= 0):
                 raise ProfileError(f"{name} = {v!r} must be a finite number >= 0", **where,
                                    fix="see switchsurf.segments for what the thresholds mean")
-        self.lam = lam
         self.end_slopes = end_slopes
         self.min_width = float(min_width)
         self.curvature_threshold = float(curvature_threshold)
         self.y = _readonly(y)
         self.z = NodeHeights(z, self.evaluate)
-        self.pp = make_spline(y, z, spline, lam=lam, end_slopes=end_slopes,
-                              error=lambda *a, **k: ProfileError(*a, **where, **k))
+        error = lambda *a, **k: ProfileError(*a, **where, **k)  # noqa: E731
+        if spline == "smoothing" and lam is None:
+            lam = gcv_lam(y, z)
+        self.lam = lam
+        self.pp = make_spline(y, z, spline, lam=lam, end_slopes=end_slopes, error=error)
         self._given_breakpoints = None if breakpoints is None else self._check_breakpoints(breakpoints)
 
     # -- construction helpers -------------------------------------------------
