@@ -24,10 +24,16 @@ z'') are real:
 
 ``min_width`` (m)
     A run narrower than this in y is not a segment. Choose it above the
-    width of noise wiggles (a few node spacings) and below the narrowest true
-    segment. The default, 0.25 mm, is half the 0.5 mm spacing of typical
-    profile measurements: it removes nothing a spline through clean data
-    produces, only single-interval flickers.
+    width of the wiggles and below the narrowest true segment. An
+    interpolating cubic rings after a jump of curvature (real rail heads are
+    chains of arcs, so their curvature jumps at every junction, and a planed
+    blade edge jumps by hundreds of 1/m): the error in z'' alternates in sign
+    from node to node, shrinking by 2 − √3 ≈ 0.27 per interval, and where
+    |z''| is small it flips the sign over runs one node interval wide. The
+    default, 1 mm, is two node spacings of the usual 0.5 mm measurement
+    grid; the narrowest true segment of the demo switch (the valley at the
+    toe) is 2.1 mm wide, its widest spurious run 0.5 mm. For coarser data
+    scale it with the node spacing.
 ``curvature_threshold`` (1/m)
     A run whose curvature κ = z''/(1 + z'²)^{3/2} never exceeds this in
     magnitude is "flat" and not a segment. Rail heads bend at radii of 13 to
@@ -41,6 +47,10 @@ between two runs of one sign is absorbed with them; a run at either end joins
 its neighbour; a flat run (z'' = 0) between runs of opposite sign is split at
 its middle. Set both thresholds to 0 for the literal thesis rule; stretches
 where z'' is identically zero are then still merged, since they have no sign.
+
+The functions here work on the spline (a PPoly) alone, so that
+:class:`switchsurf.profile.ProfileSection` can use them without an import
+cycle; :func:`check_segment_counts` takes sections.
 """
 
 from __future__ import annotations
