@@ -15,6 +15,8 @@ from .profile import ProfileSection  # noqa: F401
 from .segments import check_segment_counts, segment_profile, sign_changes  # noqa: F401
 from .railhead import rail_head  # noqa: F401
 from .io.profiles import read_profiles, write_profiles  # noqa: F401
+from .surface import SwitchSurface  # noqa: F401
+from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv  # noqa: F401
 
 from .io.contact import read_slcs, read_prr, read_ban, read_txt, read_profile as read_contact_profile  # noqa: F401
 from .io.contact import write_slcs, write_prr  # noqa: F401
