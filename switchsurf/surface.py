@@ -42,7 +42,7 @@ import numpy as np
 
 from . import _evaluate as ev
 from .errors import DomainError, SegmentationError, SurfaceError
-from .rotation import rotation_matrix
+from . import _geometry as geo
 from .segments import check_segment_counts
 from .splines import MIN_NODES, check_kind, is_linear, make_spline
 
@@ -373,95 +373,28 @@ class SwitchSurface:
         return out
 
     def _track(self, S, nd):
-        """Track position, frame and the frame's body angular velocity at S.
-
-        A′ = A·[ω]× and A″ = A·([ω]×² + [ω′]×) with ω the angular velocity of
-        the frame in its own axes; for A = Rz(ψ)Ry(θ)Rx(φ) (thesis eq. 2.4)
-
-            ω = (φ′ − ψ′ sin θ,  θ′ cos φ + ψ′ sin φ cos θ,  −θ′ sin φ + ψ′ cos φ cos θ).
-
-        So A′·v = A·(ω × v): every derivative is the frame times a local
-        vector, which is cheaper than forming A′ and A″.
-
-        Returns
-        -------
-        R : list of ndarray, shape (Q, 3)
-            R, R′, … up to order nd.
-        A : ndarray, shape (Q, 3, 3)
-        omega : list of ndarray, shape (Q, 3)
-            ω and, for nd >= 2, ω′.
-        """
-        R = [self.curve.position(S, k) for k in range(nd + 1)]
-        ang = [self.curve.angles(S, k) for k in range(nd + 1)]
-        phi, theta, psi = ang[0][:, 0], ang[0][:, 1], ang[0][:, 2]
-        A = rotation_matrix(phi, theta, psi)
-        omega = []
-        if nd >= 1:
-            cf, sf, ct, st = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta)
-            f1, t1, p1 = ang[1][:, 0], ang[1][:, 1], ang[1][:, 2]
-            omega.append(np.stack([f1 - p1 * st, t1 * cf + p1 * sf * ct, -t1 * sf + p1 * cf * ct], axis=-1))
-            if nd >= 2:
-                f2, t2, p2 = ang[2][:, 0], ang[2][:, 1], ang[2][:, 2]
-                omega.append(np.stack([
-                    f2 - ct * t1 * p1 - st * p2,
-                    -sf * f1 * t1 + cf * t2 + cf * f1 * ct * p1 - sf * st * t1 * p1 + sf * ct * p2,
-                    -cf * f1 * t1 - sf * t2 - sf * f1 * ct * p1 - cf * st * t1 * p1 + cf * ct * p2,
-                ], axis=-1))
-        return R, A, omega
+        """:func:`~switchsurf._geometry.track_jets` of this surface's curve."""
+        return geo.track_jets(self.curve, S, nd)
 
     CHUNK = 8192
     """Queries evaluated per pass: keeps temporaries in cache (speed only)."""
 
     def _global(self, seg, t, S, nd, track=None):
-        """r and its derivatives up to order nd: dict of (Q, 3) arrays, plus D."""
+        """r and its derivatives up to order nd: dict of (Q, 3) arrays, plus local D."""
         Q = t.size
         if Q <= self.CHUNK:
             return self._global_chunk(seg, t, S, nd, track)
         parts = []
         for i in range(0, Q, self.CHUNK):
             sl = slice(i, i + self.CHUNK)
-            tr = None if track is None else self._slice_track(track, sl)
+            tr = None if track is None else geo.slice_track(track, sl)
             parts.append(self._global_chunk(seg[sl], t[sl], S[sl], nd, tr))
         return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
 
-    @staticmethod
-    def _slice_track(track, sl):
-        R, A, omega = track
-        return [r[sl] for r in R], A[sl], [w[sl] for w in omega]
-
     def _global_chunk(self, seg, t, S, nd, track):
         D = self._local(seg, t, S, nd, nd)
-        R, A, omega = track if track is not None else self._track(S, nd)
-        Q = t.size
-
-        def p(a, b):
-            v = np.zeros((Q, 3))
-            v[:, 1:] = D[:, a, b]
-            return v
-
-        # local vectors whose images under A are r and its derivatives (minus R terms)
-        names = ["r"]
-        vecs = [p(0, 0)]
-        if nd >= 1:
-            w = omega[0]
-            names += ["r_t", "r_S"]
-            vecs += [p(1, 0), np.cross(w, vecs[0]) + p(0, 1)]
-        if nd >= 2:
-            dw = omega[1]
-            p0, pS = vecs[0], p(0, 1)
-            names += ["r_tt", "r_tS", "r_SS"]
-            vecs += [p(2, 0), np.cross(w, vecs[1]) + p(1, 1),
-                     np.cross(w, np.cross(w, p0)) + np.cross(dw, p0) + 2.0 * np.cross(w, pS) + p(0, 2)]
-        V = np.stack(vecs, axis=-1)                       # (Q, 3, k)
-        G = np.matmul(A, V)                                # (Q, 3, k)
-        out = {"D": D}
-        for i, name in enumerate(names):
-            out[name] = G[:, :, i]
-        out["r"] = out["r"] + R[0]
-        if nd >= 1:
-            out["r_S"] = out["r_S"] + R[1]
-        if nd >= 2:
-            out["r_SS"] = out["r_SS"] + R[2]
+        out = geo.global_derivatives(D, track if track is not None else self._track(S, nd), nd)
+        out["D"] = D
         return out
 
     def _unit_normal(self, seg, r_t, r_S):
@@ -583,32 +516,7 @@ class SwitchSurface:
         seg, t, S, shape = self._prepare(segment, t, S)
         g = self._global(seg, t, S, 2)
         n = self._unit_normal(seg, g["r_t"], g["r_S"])
-        rt, rs = g["r_t"], g["r_S"]
-
-        def dot(a, b):
-            return np.einsum("qi,qi->q", a, b)
-
-        E, F, G = dot(rt, rt), dot(rt, rs), dot(rs, rs)
-        L, M, N = dot(g["r_tt"], n), dot(g["r_tS"], n), dot(g["r_SS"], n)
-        det = E * G - F * F
-        H = (E * N - 2.0 * F * M + G * L) / (2.0 * det)
-        K = (L * N - M * M) / det
-        root = np.sqrt(np.maximum(H * H - K, 0.0))
-        kappa = np.stack([H - root, H + root], axis=-1)
-        dirs = np.empty(t.shape + (2, 3))
-        for i in range(2):
-            k = kappa[:, i]
-            # (II − κ I)·(a, b) = 0: take the better conditioned row
-            a1, b1 = M - k * F, -(L - k * E)
-            a2, b2 = N - k * G, -(M - k * F)
-            use1 = (a1 * a1 + b1 * b1) >= (a2 * a2 + b2 * b2)
-            a, b = np.where(use1, a1, a2), np.where(use1, b1, b2)
-            tiny = (a * a + b * b) <= 1e-30 * (E + G) ** 2 * (np.abs(L) + np.abs(N) + np.abs(M) + 1e-300) ** 2
-            # umbilic: any direction is principal; take r_t for the first, r_S for the second
-            a = np.where(tiny, 1.0 if i == 0 else 0.0, a)
-            b = np.where(tiny, 0.0 if i == 0 else 1.0, b)
-            d = a[:, None] * rt + b[:, None] * rs
-            dirs[:, i] = d / np.linalg.norm(d, axis=-1, keepdims=True)
+        kappa, dirs = geo.principal_curvatures(g["r_t"], g["r_S"], g["r_tt"], g["r_tS"], g["r_SS"], n)
         return kappa.reshape(shape + (2,)), dirs.reshape(shape + (2, 3))
 
     # ----------------------------------------------------- joins and height
