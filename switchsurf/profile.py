@@ -47,54 +47,16 @@ import functools
 import numbers
 
 import numpy as np
-from scipy import interpolate, optimize
 
 from .errors import DomainError, ProfileError, SegmentationError
 from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, ROMAN, Segmentation,
                        segment_profile)
-from .splines import MIN_NODES, check_kind, make_spline
+from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
 __all__ = ["ProfileSection", "CURVES", "gcv_lam"]
 
 #: Track curves a section may belong to.
 CURVES = ("left", "right")
-
-
-def gcv_lam(y, z):
-    """Smoothing parameter lam (m³) minimising generalised cross-validation.
-
-    GCV(lam) = n·‖(I − H)z‖² / tr(I − H)², with H the hat matrix of the
-    smoothing spline (Craven & Wahba's criterion, the one scipy uses). scipy's
-    own search looks for lam on the linear interval (0, n), which misses the
-    optimum by orders of magnitude when y is in metres (the optimum is then
-    near h³ for node spacing h, ~1e-10 m³); here the search runs over
-    log10(lam) in h³·10^[−8, 8]: a grid of 33 values, then Brent's method
-    between the grid neighbours of the best.
-
-    Parameters
-    ----------
-    y, z : ndarray, shape (n,)
-        Nodes (m), y strictly increasing.
-
-    Returns
-    -------
-    float
-    """
-    n = y.size
-    eye = np.eye(n)
-
-    def gcv(log_lam):
-        hat = interpolate.make_smoothing_spline(y, eye, lam=10.0 ** log_lam)(y)
-        resid = z - hat @ z
-        return n * float(resid @ resid) / (n - float(np.trace(hat))) ** 2
-
-    centre = 3 * np.log10(np.mean(np.diff(y)))
-    grid = centre + np.linspace(-8, 8, 33)
-    vals = np.array([gcv(g) for g in grid])
-    k = int(np.argmin(vals))
-    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    best = optimize.minimize_scalar(gcv, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3})
-    return float(10.0 ** (best.x if best.fun < vals[k] else grid[k]))
 
 
 class NodeHeights(np.ndarray):

@@ -34,8 +34,9 @@ name               continuity  overshoot  through nodes   linear in the data
   by curvature.
 - ``smoothing``: cubic smoothing spline minimising Σ(w·(y−f)²) + lam·∫f''²
   (``scipy.interpolate.make_smoothing_spline``). It does not pass through the
-  nodes; ``lam=None`` chooses lam by generalised cross-validation, which makes
-  the scheme depend non-linearly on the data.
+  nodes; ``lam=None`` chooses lam by generalised cross-validation
+  (:func:`gcv_lam`, searched on a log scale so the choice does not depend on
+  the units), which makes the scheme depend non-linearly on the data.
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import interpolate
+from scipy import interpolate, optimize
 
 from .errors import SwitchSurfError
 
@@ -54,6 +55,7 @@ __all__ = [
     "make_spline",
     "check_kind",
     "is_linear",
+    "gcv_lam",
 ]
 
 SPLINE_KINDS = (
@@ -99,6 +101,43 @@ def is_linear(kind, lam=None):
     if kind == "smoothing":
         return lam is not None
     return kind in LINEAR_KINDS
+
+
+def gcv_lam(y, z):
+    """Smoothing parameter lam (units of y³) minimising generalised cross-validation.
+
+    GCV(lam) = n·‖(I − H)z‖² / tr(I − H)², with H the hat matrix of the
+    smoothing spline (Craven & Wahba's criterion, the one scipy uses). scipy's
+    own search looks for lam on the linear interval (0, n), which misses the
+    optimum by orders of magnitude when y is in metres (the optimum is then
+    near h³ for node spacing h, ~1e-10 m³); here the search runs over
+    log10(lam) in h³·10^[−8, 8]: a grid of 33 values, then Brent's method
+    between the grid neighbours of the best.
+
+    Parameters
+    ----------
+    y, z : ndarray, shape (n,)
+        Nodes, y strictly increasing (any units: the search is centred on h³).
+
+    Returns
+    -------
+    float
+    """
+    n = y.size
+    eye = np.eye(n)
+
+    def gcv(log_lam):
+        hat = interpolate.make_smoothing_spline(y, eye, lam=10.0 ** log_lam)(y)
+        resid = z - hat @ z
+        return n * float(resid @ resid) / (n - float(np.trace(hat))) ** 2
+
+    centre = 3 * np.log10(np.mean(np.diff(y)))
+    grid = centre + np.linspace(-8, 8, 33)
+    vals = np.array([gcv(g) for g in grid])
+    k = int(np.argmin(vals))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    best = optimize.minimize_scalar(gcv, bounds=(lo, hi), method="bounded", options={"xatol": 1e-3})
+    return float(10.0 ** (best.x if best.fun < vals[k] else grid[k]))
 
 
 def _bspline_to_ppoly(b):
@@ -190,10 +229,11 @@ def make_spline(x, y, kind="cubic", *, lam=None, end_slopes=None, error=SwitchSu
             f"smoothing parameter lam = {lam!r} is out of range",
             fix="give a finite lam >= 0, or lam=None to choose it by cross-validation",
         )
-    if lam is None and y.ndim > 1:
-        # GCV picks one lam per column; fit the columns one by one.
+    if lam is None:
+        # GCV picks one lam per column (see gcv_lam); fit the columns one by one.
         flat = y.reshape(x.size, -1)
-        cols = [_bspline_to_ppoly(interpolate.make_smoothing_spline(x, flat[:, j])) for j in range(flat.shape[1])]
+        cols = [_bspline_to_ppoly(interpolate.make_smoothing_spline(x, flat[:, j], lam=gcv_lam(x, flat[:, j])))
+                for j in range(flat.shape[1])]
         c = np.stack([p.c for p in cols], axis=-1).reshape(cols[0].c.shape + y.shape[1:])
         return interpolate.PPoly(c, cols[0].x)
     return _bspline_to_ppoly(interpolate.make_smoothing_spline(x, y, lam=lam))
