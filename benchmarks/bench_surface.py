@@ -60,11 +60,7 @@ def best_interleaved(funcs, repeat):
 def load_demo():
     from switchsurf import demo
 
-    if hasattr(demo, "load"):
-        return demo.load()
-    from switchsurf.io.profiles import read_profiles
-
-    return demo.load_track(), read_profiles(demo.track_path().with_name("demo_switch.csv"))
+    return demo.load()
 
 
 def tensor_spline_like(surface, dim=3, seed=0):

@@ -67,8 +67,4 @@ def demo():
     """(track, sections) of the bundled demo switch."""
     from switchsurf import demo as demo_module
 
-    if hasattr(demo_module, "load"):
-        return demo_module.load()
-    from switchsurf.io.profiles import read_profiles
-
-    return demo_module.load_track(), read_profiles(demo_module.track_path().with_name("demo_switch.csv"))
+    return demo_module.load()
