@@ -27,3 +27,21 @@ def test_build_refuses_the_wrong_curve_and_format(tmp_path, capsys):
     assert "different track curve" in err and "right curve" in err
     assert main(["build", str(track_path()), str(PROFILES), "--out", str(tmp_path / "s.stl")]) == 2
     assert ".obj, .vtk or .csv" in capsys.readouterr().err
+
+
+def test_surface_demo_writes_figures_and_mesh(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from switchsurf import demo
+    from switchsurf.demo_surface import surface_demo
+
+    track, sections = demo.load()
+    out = surface_demo(tmp_path, track, sections, n_t=5, n_S=21)
+    assert out["n_segments"] == 3 and out["n_sections"] == 8
+    assert out["S_sections"] == (4.0, 26.0)
+    assert 0 < out["max_crease_deg"] < 10 and out["points_per_second"] > 0
+    names = {p.name for p in out["files"].values()}
+    assert {"fig17_complete_surface.png", "fig14_segment_I.png", "fig15_segment_II.png",
+            "fig16_segment_III.png", "fig12_13_nodes_and_splines.png", "switch_surface.obj"} <= names
+    assert all(p.stat().st_size > 1000 for p in out["files"].values())
