@@ -236,6 +236,7 @@ class PartsSurface:
         self.ends = ends
         self.ratio_limit = float(ratio_limit)
         self.side = side or slices.side
+        self._published_asked = longitudinal == "not-a-knot"
         self.approximate = (slices.u_intpol == 2) if approximate is None else bool(approximate)
         self._S = slices.S
         self._resample()
@@ -347,7 +348,7 @@ class PartsSurface:
         if self.approximate:
             return self._approx_coeffs(x, data, run)
         if nk < 4:
-            if self.longitudinal == "not-a-knot":
+            if self._published_asked:
                 raise SurfaceError(f"a part is present in only {nk} consecutive slices ({k0}..{k1}); the published "
                                    "scheme needs runs of at least 4", file=self.slices.path, section=k0,
                                    S=float(x[0]), fix="use longitudinal=None or 'adaptive', or add slices")
@@ -582,6 +583,7 @@ class PartsSurface:
             s = sig[qq, None]
             cwin = ((a[..., 0] * s + a[..., 1]) * s + a[..., 2]) * s + a[..., 3]   # (nc, 4)
             f = cwin @ Wsub.T - yq[qq, None]                  # (nc, 5) values at sub-points
+            f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
             sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
             has = np.any(sgn, axis=1)
             first_sub = np.argmax(sgn, axis=1)
