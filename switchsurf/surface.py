@@ -710,3 +710,17 @@ class SwitchSurface:
                 f"S = {self.S_sections[0]:.4g}..{self.S_sections[-1]:.4g} m, "
                 f"longitudinal={self.longitudinal!r}, parameterisation={self.parameterisation!r}, "
                 f"ends={self.ends!r})")
+
+    @classmethod
+    def from_slices(cls, path_or_set, curve=None, side="right", longitudinal=None, **options):
+        """A parts-mode surface from CONTACT slices (``.slcs`` file or SliceSet).
+
+        Delegates to :func:`switchsurf.parts.from_slices` and returns a
+        :class:`switchsurf.parts.PartsSurface`, which has this class's public
+        face (``segment`` = part, t ∈ [0, 1] across it). ``longitudinal=None``
+        uses CONTACT's published scheme unless the slice spacing is extreme;
+        ``"not-a-knot"`` asks for the published scheme exactly.
+        """
+        from .parts import from_slices
+
+        return from_slices(path_or_set, curve=curve, side=side, longitudinal=longitudinal, **options)
