@@ -483,10 +483,39 @@ class PartsSurface:
         return self.v_start[seg] + np.clip(t, 0.0, 1.0) * self.nseg[seg], self.nseg[seg]
 
     # ------------------------------------------------------------ public face
-    def local_point(self, segment, t, S):
-        """Point (y, z) in the track frame, shape (..., 2), m; NaN where the part is absent."""
-        v, _ = self._v(segment, t)
-        return self.local_point_v(v, S)
+    @property
+    def S_sections(self):
+        """Slice positions (m), shape (n_slices,) — the sections of this surface."""
+        return self._S
+
+    def local_point(self, segment, t, S, nu_t=0, nu_S=0):
+        """Point (y, z) in the track frame, shape (..., 2), m, or its derivative in t and S.
+
+        NaN where the part is absent.
+        """
+        v, nseg = self._v(segment, t)
+        v, S, nseg = np.broadcast_arrays(v, np.asarray(S, dtype=float), nseg)
+        out = self.local_point_v(v, S, nu_v=nu_t, nu_S=nu_S)
+        return out * (nseg[..., None] ** nu_t) if nu_t else out
+
+    def grid(self, n_t=21, n_S=201, S=None, segments=None):
+        """Points and normals on a (part, S, t) grid, for plotting and export.
+
+        Returns
+        -------
+        switchsurf.surface.SurfaceGrid
+            ``points``, ``normals`` shape (m, n_S, n_t, 3), ``local`` (m, n_S, n_t, 2);
+            NaN where a part is absent.
+        """
+        from .surface import SurfaceGrid
+
+        segs = np.arange(self.n_segments) if segments is None else np.asarray(segments, dtype=int)
+        S = np.linspace(*self.S_range, int(n_S)) if S is None else np.asarray(S, dtype=float).ravel()
+        t = np.linspace(0.0, 1.0, int(n_t))
+        seg, SS, tt = np.broadcast_arrays(segs[:, None, None], S[None, :, None], t[None, None, :])
+        with np.errstate(invalid="ignore"):
+            return SurfaceGrid(t=t, S=S, points=self.point(seg, tt, SS), normals=self.normal(seg, tt, SS),
+                               local=self.local_point(seg, tt, SS))
 
     def _frame(self, S):
         S = np.asarray(S, dtype=float)
