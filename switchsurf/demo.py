@@ -11,6 +11,8 @@ from importlib import resources
 
 import numpy as np
 
+from .segments import ROMAN
+
 __all__ = ["load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
            "track_summary", "run"]
 
@@ -99,7 +101,6 @@ def _print_track(summary):
 
 
 def _print_sections(sections):
-    from .segments import ROMAN
 
     print(f"demo switch: {len(sections)} sections on the {sections[0].curve} rail, "
           f"S = {sections[0].S:.2f} … {sections[-1].S:.2f} m")
@@ -135,10 +136,26 @@ def run(out_dir="demo-output"):
     written["track"] = out / "track_plan_elevation.png"
     fig.savefig(written["track"], dpi=120)
 
+    from .demo_surface import surface_demo
+
+    # first: it times the sections' segmentation, which printing them would do
+    numbers = surface_demo(out, track, sections)
     _print_sections(sections)
     fig = plotting.plot_sections(sections, offset=-6e-3)
     written["sections"] = out / "sections_segments.png"
     fig.savefig(written["sections"], dpi=120)
+
+    lo, hi = numbers["S_range"]
+    print(f"demo switch surface on the {sections[0].curve} rail")
+    print(f"  segments             {numbers['n_segments']} (I blade crown, II valley, III stock-rail crown)")
+    print(f"  S range              {lo:.3f} … {hi:.3f} m (sections {numbers['S_sections'][0]:.2f} … "
+          f"{numbers['S_sections'][1]:.2f} m, swept ends beyond)")
+    print(f"  largest join crease  {numbers['max_crease_deg']:.2f}° between "
+          f"{ROMAN[numbers['crease_join']]} and {ROMAN[numbers['crease_join'] + 1]} at S = {numbers['crease_S']:.2f} m")
+    print(f"  build                {1000 * numbers['build_seconds']:.1f} ms "
+          f"(+ {1000 * numbers['segmentation_seconds']:.1f} ms segmenting the sections)")
+    print(f"  evaluation speed     {numbers['points_per_second']:.3g} points/s (point + tangents + normal)")
+    written.update(numbers["files"])
     for path in written.values():
         print(f"wrote {path}")
     return written

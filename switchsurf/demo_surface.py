@@ -17,10 +17,9 @@ import numpy as np
 from .export import surface_mesh, write_obj
 from .surface import SwitchSurface, segment_name
 
-__all__ = ["surface_demo", "evaluation_speed", "SEGMENT_COLOURS"]
+__all__ = ["surface_demo", "evaluation_speed"]
 
-#: Segment colours in every figure: I blade crown, II valley, III stock-rail crown.
-SEGMENT_COLOURS = ("tab:red", "tab:green", "tab:blue", "tab:orange", "tab:purple")
+from .plotting import SEGMENT_COLOURS  # one colour per segment in every figure
 
 
 def _colour(j):

@@ -60,7 +60,6 @@ from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
 from .errors import SegmentationError
 
@@ -134,23 +133,6 @@ def _curvature(pp, y):
     return pp(y, 2) / (1.0 + d1 * d1) ** 1.5
 
 
-def _interval_roots(coef, a, b, x0):
-    """Sign-change roots in (a, b) of the polynomial with local coefficients ``coef`` about x0."""
-    coef = np.trim_zeros(np.asarray(coef, dtype=float), "f")
-    if coef.size <= 1:
-        return []
-    if coef.size == 2:
-        r = x0 - coef[1] / coef[0]
-        fa, fb = np.polyval(coef, a - x0), np.polyval(coef, b - x0)
-        return [r] if fa * fb < 0 and a < r < b else []
-    # Higher degree: bracket on a grid, then Brent's method.
-    grid = np.linspace(a, b, 4 * coef.size + 1)
-    vals = np.polyval(coef, grid - x0)
-    f = lambda t: np.polyval(coef, t - x0)  # noqa: E731
-    return [optimize.brentq(f, grid[i], grid[i + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps)
-            for i in range(grid.size - 1) if vals[i] * vals[i + 1] < 0]
-
-
 def curvature_runs(pp, y_start, y_end):
     """Split ``[y_start, y_end]`` into maximal runs of one sign of z''.
 
@@ -170,23 +152,35 @@ def curvature_runs(pp, y_start, y_end):
     if pp.c.shape[0] < 3:  # piecewise linear: z'' is zero inside every interval
         return [Run(float(y_start), float(y_end), 0, 0.0)]
     d2 = pp.derivative(2)
+    if d2.c.shape[0] != 2:
+        raise ValueError("curvature_runs expects a piecewise cubic z(y)")
     # z'' at the left end of every interval sets the scale of "zero".
     tol = 1e-10 * float(np.max(np.abs(d2.c[-1])))
-    pieces = []  # (start, end, sign)
     lo = max(0, int(np.searchsorted(x, y_start, side="right")) - 1)
     hi = min(x.size - 1, int(np.searchsorted(x, y_end, side="left")))
-    for i in range(lo, hi):
-        a, b = max(x[i], y_start), min(x[i + 1], y_end)
-        if b <= a:
-            continue
-        coef = d2.c[:, i]
-        cuts = [a] + _interval_roots(coef, a, b, x[i]) + [b]
-        for p, q in zip(cuts[:-1], cuts[1:]):
-            ends = np.polyval(coef, np.array([p, 0.5 * (p + q), q]) - x[i])
-            sign = 0 if np.max(np.abs(ends)) <= tol else int(np.sign(ends[1]))
-            if sign == 0 and np.max(np.abs(ends)) > tol:
-                sign = int(np.sign(ends[0] + ends[2]))
-            pieces.append((p, q, sign))
+    i = np.arange(lo, hi)
+    a, b = np.maximum(x[i], y_start), np.minimum(x[i + 1], y_end)
+    i, a, b = i[b > a], a[b > a], b[b > a]
+    # z'' = slope·(y − x_i) + value on interval i: its sign changes in closed form.
+    slope, value = d2.c[0, i], d2.c[1, i]
+    fa, fb = slope * (a - x[i]) + value, slope * (b - x[i]) + value
+    crossing = fa * fb < 0
+    roots = x[i][crossing] - value[crossing] / slope[crossing]
+    roots = roots[(roots > a[crossing]) & (roots < b[crossing])]
+    cuts = np.unique(np.concatenate([a, b, roots]))
+    p_, q_ = cuts[:-1], cuts[1:]
+    k = i[np.clip(np.searchsorted(x[i], 0.5 * (p_ + q_), side="right") - 1, 0, i.size - 1)]
+
+    def d2_at(y):
+        return d2.c[0, k] * (y - x[k]) + d2.c[1, k]
+
+    ends = np.stack([d2_at(p_), d2_at(0.5 * (p_ + q_)), d2_at(q_)])
+    big = np.max(np.abs(ends), axis=0) > tol
+    sign = np.where(big, np.sign(ends[1]), 0).astype(int)
+    # a piece whose midpoint is exactly zero takes the sign of its ends
+    flat = big & (sign == 0)
+    sign[flat] = np.sign(ends[0, flat] + ends[2, flat]).astype(int)
+    pieces = zip(p_.tolist(), q_.tolist(), sign.tolist())
     runs = []
     for p, q, sign in pieces:
         if runs and runs[-1][2] == sign:
