@@ -259,7 +259,7 @@ class PartsSurface:
     def _resample(self):
         sl = self.slices
         F = sl.features
-        n, P = sl.n_slices, sl.n_parts
+        n = sl.n_slices
         present = sl.present
         if not np.all(present.any(axis=0)):
             p = int(np.argmin(present.any(axis=0)))
@@ -377,7 +377,6 @@ class PartsSurface:
     def _approx_coeffs(self, x, data, run):
         nk = x.size
         S = self._S
-        n = S.size
         h0, h1 = S[1] - S[0], S[-1] - S[-2]
         tau = np.concatenate([S[0] - h0 * np.arange(3, 0, -1), S, S[-1] + h1 * np.arange(1, 4)])
         k0, k1 = run
@@ -649,7 +648,6 @@ class PartsSurface:
             per_bin = np.cumsum(count, axis=1)[:, :nb]
             K = max(int(per_bin.max()), 1)
             table = np.full((lo.shape[0], nb, K), -1)
-            fill = np.zeros((lo.shape[0], nb), dtype=int)
             for i in range(lo.shape[0]):
                 js = np.flatnonzero(fin[i])
                 span = b1[i, js] - b0[i, js] + 1
@@ -660,7 +658,6 @@ class PartsSurface:
                 start = np.searchsorted(rep_b, np.arange(nb))
                 slot = np.arange(rep_b.size) - start[rep_b]
                 table[i, rep_b, slot] = rep_j
-                fill[i] = np.bincount(rep_b, minlength=nb)
             self._table = (table, y0, width)
         return self._table
 
