@@ -145,3 +145,203 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small", loc="best")
     return fig
+
+
+# ----------------------------------------------------------------- surfaces
+def _local_axes_3d(ax, box=(3.0, 1.2, 0.6)):
+    ax.set_xlabel("S (m)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z (mm)")
+    ax.set_box_aspect(box)
+
+
+def plot_skinning(surface, ax=None, *, t=(0.0, 0.5, 1.0), samples=200):
+    """Sections placed along the track and the longitudinal splines between them.
+
+    The counterpart of thesis Fig. 12: every section z_k(y) drawn at its own
+    S in the track frame (S along, y across, z up, in mm), with the points of
+    parameter ``t`` in each segment (solid) joined by the longitudinal
+    splines of the surface. Drawn in track-frame coordinates because a
+    switch is tens of metres long and a few centimetres wide: in global
+    coordinates the sections would be invisible.
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+    t : sequence of float
+        Segment parameters whose longitudinal splines are drawn.
+    samples : int
+        Points per drawn curve.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig = plt.figure(figsize=(10, 5.5), layout="constrained")
+        ax = fig.add_subplot(projection="3d")
+    else:
+        fig = ax.figure
+    S_k = surface.S_sections
+    for sec in surface.sections:
+        yy = np.linspace(sec.y[0], sec.y[-1], samples)
+        ax.plot(np.full_like(yy, sec.S), 1000 * yy, 1000 * sec.z(yy), color="0.45", lw=0.9)
+    S = np.linspace(S_k[0], S_k[-1], samples)
+    for j in range(surface.n_segments):
+        col = SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)]
+        for tv in t:
+            nodes = surface.local_point(j, tv, S_k)
+            curve = surface.local_point(j, tv, S)
+            ax.plot(S, 1000 * curve[:, 0], 1000 * curve[:, 1], color=col, lw=1.2)
+            ax.plot(S_k, 1000 * nodes[:, 0], 1000 * nodes[:, 1], "o", color=col, ms=3.5)
+    _local_axes_3d(ax)
+    ax.view_init(elev=28, azim=-58)
+    ax.set_title("Sections placed along the track (grey) and longitudinal splines through\n"
+                 f"the points t = {', '.join(f'{v:g}' for v in t)} of every segment (colours)")
+    return fig
+
+
+#: Camera angles (elevation, azimuth in degrees) of the named surface views.
+SURFACE_VIEWS = {
+    "oblique": (28, -58),
+    "along the track": (8, -8),
+    "from the field side": (12, -100),
+    "from above": (89, -90),
+}
+
+
+def plot_surface(surface, ax=None, *, segments=None, n_t=15, n_S=120, S=None, view="oblique",
+                 shade="segment"):
+    """The skinned surface in track-frame coordinates (S, y, z), one colour per segment.
+
+    The counterpart of thesis Figs 14–17: each segment surface (t from 0 to
+    1 across, S along) drawn from :meth:`SwitchSurface.grid`; with all
+    segments together it is the complete surface.
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+    segments : sequence of int, optional
+        Segments to draw (default all).
+    n_t, n_S : int
+        Grid points across each segment and along the track.
+    S : array_like, optional
+        Explicit track positions (m), instead of ``n_S`` over ``surface.S_range``.
+    view : str
+        A name of :data:`SURFACE_VIEWS`.
+    shade : {"segment", "height"}
+        Colour by segment number, or by height z.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if view not in SURFACE_VIEWS:
+        raise ValueError(f"unknown view {view!r}; use one of {', '.join(map(repr, SURFACE_VIEWS))}")
+    if ax is None:
+        fig = plt.figure(figsize=(10, 5.5), layout="constrained")
+        ax = fig.add_subplot(projection="3d")
+    else:
+        fig = ax.figure
+    segs = list(range(surface.n_segments)) if segments is None else list(segments)
+    grid = surface.grid(n_t=n_t, n_S=n_S, S=S, segments=segs)
+    SS = np.broadcast_to(grid.S[:, None], grid.local.shape[1:3])
+    zlo, zhi = 1000 * grid.local[..., 1].min(), 1000 * grid.local[..., 1].max()
+    for i, j in enumerate(segs):
+        y, z = 1000 * grid.local[i, ..., 0], 1000 * grid.local[i, ..., 1]
+        if shade == "height":
+            colours = plt.cm.viridis((z - zlo) / max(zhi - zlo, 1e-12))
+            ax.plot_surface(SS, y, z, facecolors=colours, shade=False, rstride=1, cstride=1, linewidth=0)
+        else:
+            ax.plot_surface(SS, y, z, color=SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)], alpha=0.9,
+                            rstride=1, cstride=1, linewidth=0.1, edgecolor="k")
+    for S_k in surface.S_sections:
+        if grid.S[0] <= S_k <= grid.S[-1]:
+            sec = surface.sections[int(np.flatnonzero(surface.S_sections == S_k)[0])]
+            ends = [sec.segment_ends(j) for j in segs]
+            lo, hi = min(min(e) for e in ends), max(max(e) for e in ends)
+            yy = np.linspace(lo, hi, 200)
+            ax.plot(np.full_like(yy, S_k), 1000 * yy, 1000 * sec.z(yy), color="k", lw=0.8)
+    _local_axes_3d(ax)
+    ax.view_init(*SURFACE_VIEWS[view])
+    names = ", ".join(("I", "II", "III", "IV", "V", "VI")[j] if j < 6 else str(j + 1) for j in segs)
+    ax.set_title(f"switch surface, segment{'s' if len(segs) > 1 else ''} {names} "
+                 f"({n_t} × {grid.S.size} points each; black: the sections)")
+    return fig
+
+
+def plot_creases(surface, ax=None, *, S=None):
+    """Crease angle across each segment join along the track (mrad).
+
+    The segment surfaces meet continuously, but their tangent planes may
+    kink (thesis §3.4); :meth:`SwitchSurface.join_creases` measures the angle
+    between the two normals. Section positions are marked.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(10, 3.4), layout="constrained")
+    else:
+        fig = ax.figure
+    S, ang = surface.join_creases(S)
+    roman = ("I", "II", "III", "IV", "V", "VI", "VII")
+    for j in range(ang.shape[0]):
+        ax.plot(S, 1000 * ang[j], color=SEGMENT_COLOURS[(j + 1) % len(SEGMENT_COLOURS)],
+                label=f"join {roman[j]}|{roman[j + 1]}")
+    for S_k in surface.S_sections:
+        ax.axvline(S_k, color="0.8", lw=0.8, zorder=0)
+    ax.set(xlabel="S (m)", ylabel="crease angle (mrad)",
+           title="Angle between the normals of neighbouring segments at their join (grey: sections)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
+    return fig
+
+
+def plot_blend(surface, y, ax=None, *, n_S=600):
+    """Height z(S) at fixed lateral positions over the whole track curve.
+
+    Between the first and last section the skinned surface; beyond them the
+    swept end profiles (``ends="sweep"``), reached through blend zones
+    (shaded) in which the surface levels off to the end profile.
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    y : sequence of float
+        Lateral positions (m), inside the rail at every S.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
+    else:
+        fig = ax.figure
+    S = np.linspace(*surface.S_range, n_S)
+    for k, yv in enumerate(y):
+        ax.plot(S, 1000 * surface.height(S, np.full_like(S, yv)), label=f"y = {1000 * yv:g} mm")
+    lo, hi = surface.S_sections[0], surface.S_sections[-1]
+    (l0, l1) = getattr(surface, "blend_length", (0.0, 0.0))
+    if surface.ends == "sweep":
+        ax.axvspan(max(lo - l0, S[0]), lo, color="0.9", zorder=0, label="blend zones")
+        ax.axvspan(hi, min(hi + l1, S[-1]), color="0.9", zorder=0)
+    for S_k in surface.S_sections:
+        ax.axvline(S_k, color="0.75", lw=0.8, zorder=0)
+    ax.set(xlabel="S (m)", ylabel="z (mm)",
+           title="Height along the rail at fixed y: sections (grey lines), blends, swept ends")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", ncol=2)
+    return fig
