@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 OUT    ?= demo-output
 
-.PHONY: demo test lab bench clean
+.PHONY: demo test test-browser lab bench clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -22,8 +22,13 @@ demo: $(VENV)/.core
 	MPLBACKEND=Agg $(BIN)/python -m switchsurf demo --out $(OUT)
 
 test: $(VENV)/.full
-	MPLBACKEND=Agg $(BIN)/python -m pytest tests
+	MPLBACKEND=Agg $(BIN)/python -m pytest tests --ignore=tests/browser
 	MPLBACKEND=Agg $(BIN)/python -m pytest --nbval-lax --nbval-current-env notebooks/
+	$(BIN)/python -m pytest tests/browser
+
+# Widget notebooks in headless Chromium (skipped, with a how-to, when there is no browser)
+test-browser: $(VENV)/.full
+	$(BIN)/python -m pytest tests/browser
 
 lab: $(VENV)/.full
 	$(BIN)/jupyter lab notebooks/

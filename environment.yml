@@ -17,5 +17,8 @@ dependencies:
   - pytest>=7
   - nbval>=0.10
   - hypothesis>=6
+  - voila>=0.5
+  - playwright>=1.40
+  - pytest-playwright>=0.4
   - pip:
       - -e .
