@@ -87,6 +87,12 @@ def pytest_configure(config):
     config.addinivalue_line(
         "markers", "browser: drives a served notebook in headless Chromium (tests/browser)"
     )
+    # pytest-base-url (which pytest-playwright brings) defines its session
+    # fixture in a way pytest 9 deprecates; nothing here uses it.
+    config.addinivalue_line(
+        "filterwarnings",
+        "ignore:Session-scoped fixtures defined as instance methods:pytest.PytestDeprecationWarning",
+    )
 
 
 def pytest_collection_modifyitems(config, items):
@@ -99,10 +105,12 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.skip(reason=f"browser tests skipped: {reason}. {HOW_TO_ENABLE}"))
 
 
-def pytest_sessionstart(session):
-    # A fresh folder per run, so every picture in it belongs to this run.
+@pytest.fixture(scope="session", autouse=True)
+def _fresh_screenshots():
+    """Empty the screenshot folder once per run, so every picture in it belongs to this run."""
     if SCREENSHOTS.is_dir():
         shutil.rmtree(SCREENSHOTS, ignore_errors=True)
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
 
 
 #: Page loads that stalled and were retried (reported at the end of the run).
