@@ -60,6 +60,48 @@ spacing; ``"pchip"`` uses PCHIP slopes everywhere. In the default and
 adaptive modes a run of 2 or 3 slices (too short for a not-a-knot spline)
 uses PCHIP and is reported; the published mode refuses it.
 
+Thesis data in parts mode
+-------------------------
+:meth:`SliceSet.from_sections` turns thesis-mode profile sections into
+slices with features at their z'' breakpoints, so part p is segment p (both
+numbered from the track-centre side), and ``PartsSurface(slices, curve)``
+builds the parts-mode surface on the same track curve. Both surfaces pass
+through the sections; they differ in which points they connect along the
+track:
+
+- the thesis mode (``parameterisation="y-linear"``) connects, for fixed t,
+  the points at the same *fraction of each segment's y-width*,
+  y_k(t) = (1 − t)·y_start,k + t·y_end,k, by a not-a-knot spline in S
+  through (S_k, y_k(t)) and (S_k, z_k(t));
+- parts mode connects the points at the same *fraction of each part's arc
+  length* (the resampled point index v), and interpolates the lateral
+  B-spline coefficients of each v column by a not-a-knot spline in S.
+
+Where a feature moves sideways between sections, the two correspondences
+differ and so do the surfaces between the sections. On the demo switch
+(:func:`switchsurf.demo.load`, ``track.right``, defaults of both modes;
+``tests/test_modes.py`` measures it):
+
+- at the section nodes the thesis mode reproduces the data to rounding and
+  parts mode to ≤ 4.1 µm (resampling at 0.5 mm and respline in v, largest
+  next to a breakpoint); between the nodes of a section the two splines of
+  the same nodes — z(y) and (y(s), z(s)) — differ by up to 28 µm, within
+  0.1 mm of the gauge-face end, where the profile is nearly vertical;
+- between the sections the heights differ by up to 0.16 mm (rms 14 µm on a
+  0.25 m × 0.25 mm grid of (S, y)), largest at S ≈ 24.7 m, y ≈ −24.5 mm,
+  in the last, 4.5 m long interval where the blade/stock-rail valley moves
+  20 mm sideways;
+- with the thesis mode's ``parameterisation="arc-length"`` — the same
+  correspondence as parts mode — the heights agree to 2.5 µm on a
+  1 m × 1 mm grid (16 µm on a 0.1 m × 0.05 mm grid, again next to the
+  gauge-face end): the correspondence, not the spline machinery, is the
+  difference.
+
+The segment parameter t means a different place in the two modes (a
+fraction of y-width or of arc length), so points at equal (segment, t, S)
+lie up to 6 mm apart even where the heights agree; compare heights at
+(S, y), not points at (segment, t).
+
 Frames and ends
 ---------------
 Local coordinates (y, z) are in the track frame (m); ``point`` maps them with

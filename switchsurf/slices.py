@@ -328,6 +328,111 @@ class SliceSet:
                    accels=tuple(accels), files=tuple(files), path=path, lines=tuple(lines),
                    feature_lines=tuple(feature_lines), repairs=tuple(repairs), source=source)
 
+    @classmethod
+    def from_sections(cls, sections):
+        """The slice set of thesis-mode profile sections, with features at their breakpoints.
+
+        This is how a thesis data set (e.g. ``switchsurf.demo.load()``) enters
+        parts mode: each :class:`~switchsurf.profile.ProfileSection` becomes a
+        slice at its S whose points are the section's nodes (y, z), and whose
+        features are the section's z'' breakpoints ``b_0 < … < b_m`` (both
+        ends included), so that part p of the slice is segment p of the
+        section.
+
+        Parameters
+        ----------
+        sections : sequence of ProfileSection
+            All on the same track curve (``curve`` all ``"right"``, all
+            ``"left"``, or all None) and with the same number of segments m;
+            used in order of S.
+
+        Returns
+        -------
+        SliceSet
+            n = len(sections) slices, ``n_features = m + 1``, ``side`` the
+            sections' curve (``"left"`` for ``curve=None``).
+
+        Raises
+        ------
+        ProfileError
+            No sections, or sections of different curves.
+        SegmentationError
+            Sections with different numbers of segments (naming every one).
+
+        Notes
+        -----
+        **Numbering.** Both modes number from the track-centre (gauge) side:
+        a right-rail section's segment 0 is its highest-y interval
+        [b_{m−1}, b_m] (:meth:`ProfileSection.segment_ends`), and a slice's
+        points run from the track-centre side outward. So for a right rail
+        the points are the nodes in *decreasing* y and the features are the
+        arc lengths of ``b_m, b_{m−1}, …, b_0``; for a left rail (or
+        ``curve=None``) the nodes in increasing y and ``b_0, …, b_m``. Part p
+        then runs from ``segment_ends(p)[0]`` to ``segment_ends(p)[1]``.
+
+        **Breakpoints as points.** A breakpoint generally falls between two
+        nodes; it is added as a point (b_i, z_k(b_i)) on the section's own
+        spline so that the feature sits exactly at y = b_i on the slice
+        (arc length of a polyline point). A node closer to it than 1e-3 of
+        the section's largest node spacing — the merging rule of
+        :func:`read_slices` — is replaced by it instead, so no near-duplicate
+        points appear. Every point lies on the section's spline z_k(y).
+
+        **The two modes.** ``PartsSurface(SliceSet.from_sections(sections),
+        curve)`` and ``SwitchSurface(curve, sections)`` both pass through the
+        sections but connect different points between them; the module
+        docstring of :mod:`switchsurf.parts` ("Thesis data in parts mode")
+        states how far apart they are on the demo switch.
+
+        Examples
+        --------
+        >>> from switchsurf import demo
+        >>> from switchsurf.parts import PartsSurface
+        >>> track, sections = demo.load()
+        >>> surf = PartsSurface(SliceSet.from_sections(sections), track.right)
+        >>> surf.n_segments
+        3
+        """
+        from .profile import ProfileSection
+        from .segments import check_segment_counts
+
+        sections = sorted(sections, key=lambda s: float(s.S))
+        if not sections:
+            raise ProfileError("no sections given", fix="pass the sections read from a profile file")
+        if not all(isinstance(s, ProfileSection) for s in sections):
+            raise ProfileError("from_sections takes ProfileSection objects",
+                               fix="use SliceSet.from_arrays for raw points")
+        curves = {s.curve for s in sections}
+        if len(curves) > 1:
+            raise ProfileError(f"sections of different track curves {sorted(map(str, curves))}; a slice set "
+                               "describes one rail", fix="pass the sections of one curve")
+        curve = curves.pop()
+        check_segment_counts(sections)
+        side = "right" if curve == "right" else "left"
+        S, profiles, features = [], [], []
+        for sec in sections:
+            y = np.array(sec.y, dtype=float)
+            z = np.array(sec.z, dtype=float)
+            b = np.asarray(sec.breakpoints, dtype=float)
+            tol = 1e-3 * float(np.max(np.diff(y)))
+            for bi in b:
+                i = int(np.argmin(np.abs(y - bi)))
+                if abs(y[i] - bi) <= tol:
+                    y[i], z[i] = bi, float(sec.z(bi))
+                else:
+                    i = int(np.searchsorted(y, bi))
+                    y = np.insert(y, i, bi)
+                    z = np.insert(z, i, float(sec.z(bi)))
+            idx = np.searchsorted(y, b)
+            if side == "right":
+                y, z, idx, b = y[::-1], z[::-1], (y.size - 1 - idx)[::-1], b[::-1]
+            pts = np.stack([y, z], axis=1)
+            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+            S.append(float(sec.S))
+            profiles.append(pts)
+            features.append(s[idx])
+        return cls.from_arrays(S, profiles, np.array(features), side=side)
+
     def subset(self, indices):
         """A new set with the slices ``indices`` (increasing), features and all."""
         idx = np.asarray(indices)
