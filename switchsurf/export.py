@@ -1,7 +1,8 @@
 """Meshes of a switch surface and the files ParaView and Blender open.
 
 :func:`surface_mesh` samples every segment of a
-:class:`~switchsurf.surface.SwitchSurface` on a (S, t) grid and joins the
+:class:`~switchsurf.surface.SwitchSurface` (or every part of a
+:class:`~switchsurf.parts.PartsSurface`) on a (S, t) grid and joins the
 samples into quadrilaterals; the writers put a mesh into
 
 - Wavefront OBJ (``.obj``) with vertex normals and one group per segment
@@ -74,7 +75,7 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
 
     Parameters
     ----------
-    surface : SwitchSurface
+    surface : SwitchSurface or PartsSurface
     n_t : int
         Samples across each segment (>= 2).
     n_S : int
@@ -87,7 +88,9 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
     Returns
     -------
     Mesh
-        Vertices ordered by segment, then S, then t.
+        Vertices ordered by segment, then S, then t. Where the surface is
+        undefined (a part absent, :class:`~switchsurf.parts.PartsSurface`)
+        the samples are left out, with every quad that uses them.
     """
     if int(n_t) < 2 or (S is None and int(n_S) < 2):
         raise SwitchSurfError(f"a mesh needs at least 2 samples each way, got n_t = {n_t}, n_S = {n_S}",
@@ -107,19 +110,26 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
         q = quads[i].reshape(-1, 4)
         e1 = P[q[:, 1]] - P[q[:, 0]]
         e2 = P[q[:, 3]] - P[q[:, 0]]
-        facing = np.einsum("qi,qi->q", np.cross(e1, e2), N[q[:, 0]])
-        if np.median(facing) < 0:
+        with np.errstate(invalid="ignore"):
+            facing = np.einsum("qi,qi->q", np.cross(e1, e2), N[q[:, 0]])
+        facing = facing[np.isfinite(facing)]
+        if facing.size and np.median(facing) < 0:
             quads[i] = quads[i][..., ::-1]
     faces = quads.reshape(-1, 4)
     shape = (m, ns, nt)
-    return Mesh(
-        vertices=P, normals=N, faces=faces,
-        face_segment=np.repeat(segs, (ns - 1) * (nt - 1)),
-        vertex_segment=np.broadcast_to(segs[:, None, None], shape).ravel().copy(),
-        vertex_t=np.broadcast_to(g.t[None, None, :], shape).ravel().copy(),
-        vertex_S=np.broadcast_to(g.S[None, :, None], shape).ravel().copy(),
-        local=g.local.reshape(-1, 2),
-    )
+    face_segment = np.repeat(segs, (ns - 1) * (nt - 1))
+    vertex = dict(vertices=P, normals=N,
+                  vertex_segment=np.broadcast_to(segs[:, None, None], shape).ravel().copy(),
+                  vertex_t=np.broadcast_to(g.t[None, None, :], shape).ravel().copy(),
+                  vertex_S=np.broadcast_to(g.S[None, :, None], shape).ravel().copy(),
+                  local=g.local.reshape(-1, 2))
+    ok = np.all(np.isfinite(P), axis=1) & np.all(np.isfinite(N), axis=1)
+    if not np.all(ok):
+        # undefined samples (absent parts): drop them and the quads that use them
+        keep = np.all(ok[faces], axis=1)
+        faces, face_segment = (np.cumsum(ok) - 1)[faces[keep]], face_segment[keep]
+        vertex = {k: v[ok] for k, v in vertex.items()}
+    return Mesh(faces=faces, face_segment=face_segment, **vertex)
 
 
 def _fmt(a):
