@@ -122,6 +122,7 @@ import warnings
 import numpy as np
 from scipy import interpolate, linalg
 
+from . import _geometry as geo
 from .errors import DomainError, SurfaceError, SwitchSurfWarning
 from .slices import SliceSet, read_slices
 
@@ -599,6 +600,137 @@ class PartsSurface:
         n = np.cross(r_t, r_S) if self.side == "right" else np.cross(r_S, r_t)
         return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
+    def _jets(self, S, nd):
+        """:func:`~switchsurf._geometry.track_jets` of the curve at S (Q,), or of the straight reference line."""
+        if self.curve is not None:
+            return geo.track_jets(self.curve, S, nd)
+        Q = S.size
+        ex = np.zeros((Q, 3))
+        ex[:, 0] = 1.0
+        R = [np.stack([S, np.zeros(Q), np.zeros(Q)], axis=-1), ex, np.zeros((Q, 3))][:nd + 1]
+        return R, np.broadcast_to(np.eye(3), (Q, 3, 3)), [np.zeros((Q, 3)) for _ in range(nd)]
+
+    def _global(self, segment, t, S, nd):
+        """r and its derivatives up to order nd (dict of (Q, 3) arrays, see _geometry) and the shape."""
+        v, nseg = self._v(segment, t)
+        v, S, nseg = np.broadcast_arrays(v, np.asarray(S, dtype=float), nseg)
+        shape = v.shape
+        v, S, nseg = v.ravel(), S.ravel(), nseg.ravel()
+        D = np.zeros((v.size, nd + 1, nd + 1, 2))
+        for a in range(nd + 1):
+            for b in range(nd + 1 - a):
+                D[:, a, b] = self.local_point_v(v, S, nu_v=a, nu_S=b) * (nseg[:, None] ** a)
+        return geo.global_derivatives(D, self._jets(S, nd), nd), shape
+
+    def _unit_normal(self, r_t, r_S):
+        n = np.cross(r_t, r_S) if self.side == "right" else np.cross(r_S, r_t)
+        return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+    def evaluate(self, segment, t, S, second=False):
+        """Point, tangents and normal in one pass, as :meth:`SwitchSurface.evaluate`.
+
+        Returns
+        -------
+        dict of str -> ndarray, each shape (..., 3)
+            ``"point"``, ``"r_t"``, ``"r_S"``, ``"normal"``; with
+            ``second=True`` also ``"r_tt"``, ``"r_tS"``, ``"r_SS"``. NaN where
+            the part is absent.
+        """
+        with np.errstate(invalid="ignore"):
+            g, shape = self._global(segment, t, S, 2 if second else 1)
+            out = {"point": g["r"], "r_t": g["r_t"], "r_S": g["r_S"], "normal": self._unit_normal(g["r_t"], g["r_S"])}
+        if second:
+            out.update(r_tt=g["r_tt"], r_tS=g["r_tS"], r_SS=g["r_SS"])
+        return {k: v.reshape(shape + (3,)) for k, v in out.items()}
+
+    def second_derivatives(self, segment, t, S):
+        """(r_tt, r_tS, r_SS), each shape (..., 3): m per unit t², per unit t, and 1/m."""
+        e = self.evaluate(segment, t, S, second=True)
+        return e["r_tt"], e["r_tS"], e["r_SS"]
+
+    def principal_curvatures(self, segment, t, S):
+        """Principal curvatures and directions, as :meth:`SwitchSurface.principal_curvatures`.
+
+        The same formula (:func:`switchsurf._geometry.principal_curvatures`):
+        κ = H ± √(H² − K) from the fundamental forms with the unit normal of
+        :meth:`normal`; κ < 0 where the surface bends away from the normal (a
+        convex crown), κ > 0 in a valley.
+
+        Returns
+        -------
+        kappa : ndarray, shape (..., 2)
+            Principal curvatures (1/m), ascending; NaN where the part is absent.
+        directions : ndarray, shape (..., 2, 3)
+            Unit tangent directions (global).
+        """
+        with np.errstate(invalid="ignore"):
+            g, shape = self._global(segment, t, S, 2)
+            n = self._unit_normal(g["r_t"], g["r_S"])
+            kappa, dirs = geo.principal_curvatures(g["r_t"], g["r_S"], g["r_tt"], g["r_tS"], g["r_SS"], n)
+        return kappa.reshape(shape + (2,)), dirs.reshape(shape + (2, 3))
+
+    def _S_samples(self, S):
+        if S is None:
+            S = np.union1d(np.linspace(*self.S_range, 401), self._S)
+        return np.asarray(S, dtype=float).ravel()
+
+    def join_creases(self, S=None):
+        """Angle between the normals of neighbouring parts across each join.
+
+        The lateral spline in v runs across all parts of a slice (C² in v),
+        so the joins are tangent continuous wherever both parts are present:
+        the angles are zero to rounding. NaN where either part is absent.
+
+        Parameters
+        ----------
+        S : array_like, shape (n_S,), optional
+            Where to measure (m); default 401 points over the slices plus the
+            slice positions.
+
+        Returns
+        -------
+        S : ndarray, shape (n_S,)
+        angle : ndarray, shape (n_segments − 1, n_S)
+            Crease angle (rad) of join j (between part j and j + 1).
+        """
+        S = self._S_samples(S)
+        m = self.n_segments
+        if m < 2:
+            return S, np.zeros((0, S.size))
+        j = np.arange(m - 1)[:, None]
+        with np.errstate(invalid="ignore"):
+            n0 = self.normal(j, 1.0, S[None, :])
+            n1 = self.normal(j + 1, 0.0, S[None, :])
+        cos = np.einsum("jsi,jsi->js", n0, n1)
+        sin = np.linalg.norm(np.cross(n0, n1), axis=-1)
+        return S, np.arctan2(sin, cos)
+
+    def max_crease(self, S=None):
+        """Largest join crease where both parts are present: (angle in rad, join, S in m).
+
+        (0.0, None, None) when no join is present anywhere.
+        """
+        S, ang = self.join_creases(S)
+        if ang.size == 0 or not np.any(np.isfinite(ang)):
+            return 0.0, None, None
+        j, i = np.unravel_index(int(np.nanargmax(ang)), ang.shape)
+        return float(ang[j, i]), int(j), float(S[i])
+
+    def segment_boundaries(self, S):
+        """Lateral position y of every feature curve at S (the part ends).
+
+        Returns
+        -------
+        ndarray, shape (..., n_segments + 1)
+            y (m) at t = 0 of each part and t = 1 of the last; NaN where
+            absent.
+        """
+        S = np.asarray(S, dtype=float)
+        m = self.n_segments
+        seg = np.concatenate([np.arange(m), [m - 1]])
+        t = np.concatenate([np.zeros(m), [1.0]])
+        return self.local_point(seg, t, S[..., None])[..., 0]
+
     def height(self, S, y, *, chunk=2048):
         """Height z(S, y) of the surface in the track frame, m; NaN where no part covers y.
 
@@ -622,6 +754,60 @@ class PartsSurface:
         four sub-intervals, and the first is refined by safeguarded
         Newton–bisection to 1e-13 in u. Two roots closer than a quarter segment
         (≈ 0.12 mm) can be missed — only at a vertical tangent.
+        """
+        S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
+        v = self._solve_v(S, y, chunk=chunk)
+        out = np.full(v.shape, np.nan)
+        ok = np.isfinite(v)
+        out[ok] = self.local_point_v(v[ok], S[ok])[..., 1]
+        return out
+
+    def locate(self, S, y, *, missing="raise"):
+        """Part and t of the surface point at lateral position y (track frame), as in thesis mode.
+
+        Parameters
+        ----------
+        S, y : array_like
+            Track position and lateral coordinate (m), broadcast together.
+        missing : {"raise", "nan"}
+            Where no present part covers y: raise :class:`DomainError` (as
+            :meth:`SwitchSurface.locate` does), or return segment −1 and t NaN.
+
+        Returns
+        -------
+        segment : ndarray of int, shape (...)
+            Part number (0 on the track-centre side).
+        t : ndarray, shape (...)
+            Place within the part, ``v = v_start[segment] + t·nseg[segment]``.
+
+        Notes
+        -----
+        The v found is that of :meth:`height` (first root in increasing v).
+        A point on a part join is given as the start (t = 0) of the later part.
+        """
+        if missing not in ("raise", "nan"):
+            raise DomainError(f"missing = {missing!r} must be 'raise' or 'nan'")
+        try:
+            S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
+        except ValueError:
+            raise DomainError(f"S and y do not broadcast together: shapes {np.shape(S)}, {np.shape(y)}",
+                              fix="give arrays of one shape") from None
+        v = self._solve_v(S, y)
+        bad = ~np.isfinite(v)
+        if missing == "raise" and np.any(bad):
+            i = np.unravel_index(int(np.argmax(bad)), bad.shape) if bad.ndim else ()
+            raise DomainError(f"no part of the surface covers y = {float(y[i]):.6g} m at S = {float(S[i]):.6g} m",
+                              S=float(S[i]), fix="query within the rail's lateral extent at that S "
+                                                 "(segment_boundaries), or pass missing='nan'")
+        vv = np.where(bad, 0.0, v)
+        seg = np.clip(np.searchsorted(self.v_start, vv, side="right") - 1, 0, self.n_segments - 1)
+        t = np.clip((vv - self.v_start[seg]) / self.nseg[seg], 0.0, 1.0)
+        return np.where(bad, -1, seg), np.where(bad, np.nan, t)
+
+    def _solve_v(self, S, y, *, chunk=2048):
+        """v (real, broadcast shape of S and y) of the point at lateral position y; NaN where none.
+
+        The root finder of :meth:`height` (see its Notes).
         """
         S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
         shape = S.shape
@@ -668,7 +854,7 @@ class PartsSurface:
             poly = cwin[sel] @ _UNIFORM                       # (r, 4) power coefficients in u
             poly[:, 0] -= yq[q]
             u = _first_root(poly, sub[b], sub[b + 1], f[sel, b])
-            out[c0 + q] = self.local_point_v(j + u, S[sl][q])[..., 1]
+            out[c0 + q] = j + u
         return out.reshape(shape)
 
     def _candidate_table(self, width=1e-3):
