@@ -1,4 +1,4 @@
-"""Command line: ``switchsurf demo`` and ``switchsurf build``.
+"""Command line: ``switchsurf demo``, ``switchsurf build`` and ``switchsurf build-slices``.
 
 Run ``switchsurf --help`` (or ``python -m switchsurf --help``).
 """
@@ -132,6 +132,71 @@ def _register_build(sub):
 
 
 _REGISTRY.append(_register_build)
+
+
+def _build_slices(args):
+    """``switchsurf build-slices FILE.slcs --out FILE [--track TRACK --curve right]``: parts mode to a mesh."""
+    import math
+    import pathlib
+    import time
+
+    from .export import MESH_FORMATS, surface_mesh, write_mesh
+    from .parts import from_slices
+
+    if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
+        raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
+                              fix="name the output file .obj, .vtk or .csv")
+    if args.curve and not args.track:
+        raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
+                              fix="give --track TRACK, or drop --curve to use the straight reference line")
+    start = time.perf_counter()
+    curve, where = None, "a straight reference line"
+    if args.track:
+        from .io.track import read_track
+
+        name = args.curve or args.side
+        curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
+    longitudinal = None if args.longitudinal == "auto" else args.longitudinal
+    surface = from_slices(args.slices, curve=curve, side=args.side, longitudinal=longitudinal,
+                          ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale)
+    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
+    write_mesh(args.out, mesh)
+    angle, join, S = surface.max_crease()
+    full = surface.n_segments * args.n_S * args.n_t
+    absent = f", {full - mesh.n_vertices} samples of absent parts left out" if mesh.n_vertices < full else ""
+    print(f"wrote {args.out}: {mesh.n_vertices} vertices, {mesh.n_faces} quads, {surface.n_segments} parts, "
+          f"{surface.slices.n_slices} slices on {where}, S = {surface.S_range[0]:.4f}..{surface.S_range[1]:.4f} m, "
+          f"longitudinal {surface.longitudinal}, largest join crease {math.degrees(angle):.3g} deg{absent} "
+          f"({time.perf_counter() - start:.2f} s)")
+    return 0
+
+
+def _register_build_slices(sub):
+    from .parts import LONGITUDINAL_KINDS
+
+    b = sub.add_parser("build-slices", help="build a parts-mode surface from a CONTACT slices file and write a mesh",
+                       description="Build the parts-mode surface (CONTACT's scheme for switches and crossings) "
+                                   "from a .slcs file, along a straight reference line or a track curve, and "
+                                   "write it as OBJ, legacy VTK or CSV points, chosen by the extension of --out. "
+                                   "Samples where a part is absent are left out of the mesh.")
+    b.add_argument("slices", help="CONTACT slices file (.slcs); profiles relative to its folder")
+    b.add_argument("--out", required=True, help="output mesh: .obj, .vtk or .csv")
+    b.add_argument("--side", choices=("right", "left"), default="right",
+                   help="rail the slices describe (default right; left mirrors y)")
+    b.add_argument("--track", default=None, help="native track file to place the slices on (default: straight, S = X)")
+    b.add_argument("--curve", choices=("left", "right"), default=None,
+                   help="curve of --track the slices lie on (default: --side)")
+    b.add_argument("--longitudinal", default="auto", choices=("auto",) + LONGITUDINAL_KINDS,
+                   help="scheme in S: auto (published, adaptive where the spacing is extreme), or one of them")
+    b.add_argument("--ds-mm", type=float, default=0.5, help="resampling step along each part in mm (default 0.5)")
+    b.add_argument("--profile-scale", type=float, default=None,
+                   help="mm per unit of plain-text profiles (1000 for metres; default: guessed per file)")
+    b.add_argument("--n-t", type=int, default=21, help="mesh points across each part (default 21)")
+    b.add_argument("--n-S", type=int, default=301, help="mesh points along the track (default 301)")
+    b.set_defaults(func=_build_slices)
+
+
+_REGISTRY.append(_register_build_slices)
 
 
 def main(argv=None):
