@@ -126,7 +126,7 @@ from . import _geometry as geo
 from .errors import DomainError, SurfaceError, SwitchSurfWarning
 from .slices import SliceSet, read_slices
 
-__all__ = ["PartsSurface", "from_slices", "LONGITUDINAL_KINDS"]
+__all__ = ["PartsSurface", "SliceSection", "from_slices", "LONGITUDINAL_KINDS"]
 
 #: Longitudinal schemes of parts mode.
 LONGITUDINAL_KINDS = ("not-a-knot", "adaptive", "pchip")
@@ -216,6 +216,70 @@ def sparse_intervals(S, ratio_limit):
         sparse[1:] |= h[1:] > ratio_limit * h[:-1]
         sparse[:-1] |= h[:-1] > ratio_limit * h[1:]
     return np.flatnonzero(sparse)
+
+
+class SliceSection:
+    """One slice of a :class:`PartsSurface` seen as a thesis-mode section (for plots).
+
+    It answers what plotting code asks of a
+    :class:`~switchsurf.profile.ProfileSection`: ``S``, the points' ``y``
+    and ``z``, ``z(y)``, ``breakpoints`` and ``segment_ends(j)``. A slice is a parametric
+    curve, so ``z(y)`` is the surface's :meth:`PartsSurface.height` at this
+    slice's S (the first root from the track-centre side where a vertical
+    face makes y ambiguous); the surface reproduces the slice there.
+
+    Attributes
+    ----------
+    S : float
+        Slice position (m).
+    y : ndarray, shape (m_k,)
+        y of the slice's points (m), from the track-centre side (so
+        decreasing for a right rail).
+    z : NodeHeights, shape (m_k,)
+        z of the points (m); callable, ``z(y)`` as above (``nu`` must be 0).
+    curve : {"right", "left"}
+        The rail (the slice set's side).
+    label : int
+        Slice index.
+    """
+
+    def __init__(self, surface, k):
+        from .profile import NodeHeights
+
+        self._surface = surface
+        self.label = k
+        self.S = float(surface.slices.S[k])
+        pts = surface.slices.profiles[k]
+        self.y = pts[:, 0].copy()
+        self.y.setflags(write=False)
+        self.z = NodeHeights(pts[:, 1], self._height)
+        self.curve = surface.side
+
+    def _height(self, y, nu=0):
+        if nu != 0:
+            raise DomainError("a slice gives heights only (nu = 0); use PartsSurface.local_point for derivatives")
+        return self._surface.height(self.S, y)
+
+    @property
+    def n_segments(self):
+        """Number of parts."""
+        return self._surface.n_segments
+
+    @property
+    def breakpoints(self):
+        """y (m) of the slice's present features, increasing like ``ProfileSection.breakpoints``."""
+        sl = self._surface.slices
+        f = sl.features[self.label]
+        y = np.interp(f[np.isfinite(f)], sl.arc_length(self.label), self.y)
+        return np.sort(y)
+
+    def segment_ends(self, j):
+        """(y_start, y_end) of part j at this slice (m), from the track-centre side; NaN where absent."""
+        y = self._surface.local_point(j, np.array([0.0, 1.0]), self.S)[:, 0]
+        return float(y[0]), float(y[1])
+
+    def __repr__(self):
+        return f"<SliceSection {self.label} S={self.S:.6g} m, {self.y.size} points, {self.curve} rail>"
 
 
 class PartsSurface:
@@ -525,6 +589,18 @@ class PartsSurface:
         return self.v_start[seg] + np.clip(t, 0.0, 1.0) * self.nseg[seg], self.nseg[seg]
 
     # ------------------------------------------------------------ public face
+    @property
+    def sections(self):
+        """The slices as section-like objects, tuple of :class:`SliceSection` (for plots)."""
+        if getattr(self, "_sections", None) is None:
+            self._sections = tuple(SliceSection(self, k) for k in range(self.slices.n_slices))
+        return self._sections
+
+    @property
+    def n_sections(self):
+        """Number of slices."""
+        return self.slices.n_slices
+
     @property
     def S_sections(self):
         """Slice positions (m), shape (n_slices,) — the sections of this surface."""

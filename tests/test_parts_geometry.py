@@ -201,3 +201,32 @@ def test_mesh_of_a_parts_surface_leaves_out_absent_parts(uk, tmp_path, ext):
 def test_mesh_of_a_fully_present_parts_surface_is_the_whole_grid(wing):
     mesh = surface_mesh(wing, n_t=4, n_S=6)
     assert mesh.n_vertices == wing.n_segments * 6 * 4 and mesh.n_faces == wing.n_segments * 5 * 3
+
+
+# ------------------------------------------------------------- section view, plots
+def test_slices_seen_as_sections(uk):
+    assert uk.n_sections == len(uk.sections) == uk.slices.n_slices
+    for k in (0, 10, uk.n_sections - 1):
+        sec = uk.sections[k]
+        assert sec.S == uk.slices.S[k] and sec.curve == "right" and sec.n_segments == uk.n_segments
+        np.testing.assert_array_equal(np.asarray(sec.z), uk.slices.profiles[k][:, 1])
+        y = uk.resampled[k, np.isfinite(uk.resampled[k, :, 0])]
+        np.testing.assert_allclose(sec.z(y[5:-5:7, 0]), y[5:-5:7, 1], rtol=0, atol=1e-9)  # z(y) = height at S_k
+        for j in range(uk.n_segments):
+            a, b = sec.segment_ends(j)
+            assert uk.slices.present[k, j] == (np.isfinite(a) and np.isfinite(b))
+        assert np.all(np.diff(sec.breakpoints) > 0) and sec.breakpoints.size == np.isfinite(uk.slices.features[k]).sum()
+
+
+def test_thesis_plots_draw_a_parts_surface(uk):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from switchsurf import plotting
+
+    for fig in (plotting.plot_surface(uk, n_t=5, n_S=15), plotting.plot_skinning(uk, samples=20),
+                plotting.plot_creases(uk), plotting.plot_sections(uk.sections[::5])):
+        assert fig.axes
+        plt.close(fig)
