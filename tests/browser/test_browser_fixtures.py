@@ -47,13 +47,10 @@ def check_amplitude_slider(nb, timeout: float = UPDATE_TIMEOUT) -> None:
 
 def test_slider_redraws_text_and_figure(open_notebook):
     nb = open_notebook(OK)
-    check_amplitude_slider(nb)
-
-
-def test_kernel_runs_in_this_environment(open_notebook):
-    nb = open_notebook(OK)
+    # the served kernel is this environment's Python
     line = nb.page.get_by_text(re.compile(r"^kernel prefix: ")).inner_text()
     assert Path(line.split(":", 1)[1].strip()) == Path(sys.prefix)
+    check_amplitude_slider(nb)
 
 
 def test_broken_callback_fails_the_check(open_notebook):
