@@ -148,11 +148,11 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
 
 
 # ----------------------------------------------------------------- surfaces
-def _local_axes_3d(ax, box=(3.0, 1.2, 0.6)):
-    ax.set_xlabel("S (m)")
-    ax.set_ylabel("y (mm)")
-    ax.set_zlabel("z (mm)")
-    ax.set_box_aspect(box)
+def _local_axes_3d(ax, box=(2.4, 1.4, 0.8)):
+    ax.set_xlabel("S (m)", labelpad=8)
+    ax.set_ylabel("y (mm)", labelpad=8)
+    ax.set_zlabel("z (mm)", labelpad=4)
+    ax.set_box_aspect(box, zoom=1.2)
 
 
 def plot_skinning(surface, ax=None, *, t=(0.0, 0.5, 1.0), samples=200):
@@ -206,10 +206,10 @@ def plot_skinning(surface, ax=None, *, t=(0.0, 0.5, 1.0), samples=200):
 
 #: Camera angles (elevation, azimuth in degrees) of the named surface views.
 SURFACE_VIEWS = {
-    "oblique": (28, -58),
-    "along the track": (8, -8),
-    "from the field side": (12, -100),
-    "from above": (89, -90),
+    "oblique": (32, 120),
+    "along the track": (10, 172),
+    "from the gauge side": (14, 95),
+    "from above": (89, 90),
 }
 
 
@@ -259,8 +259,8 @@ def plot_surface(surface, ax=None, *, segments=None, n_t=15, n_S=120, S=None, vi
             colours = plt.cm.viridis((z - zlo) / max(zhi - zlo, 1e-12))
             ax.plot_surface(SS, y, z, facecolors=colours, shade=False, rstride=1, cstride=1, linewidth=0)
         else:
-            ax.plot_surface(SS, y, z, color=SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)], alpha=0.9,
-                            rstride=1, cstride=1, linewidth=0.1, edgecolor="k")
+            ax.plot_surface(SS, y, z, color=SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)], alpha=0.95,
+                            rstride=1, cstride=1, linewidth=0, antialiased=True, shade=True)
     for S_k in surface.S_sections:
         if grid.S[0] <= S_k <= grid.S[-1]:
             sec = surface.sections[int(np.flatnonzero(surface.S_sections == S_k)[0])]

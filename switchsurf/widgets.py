@@ -415,7 +415,7 @@ def noisy_section(section, noise=0.0, seed=0, **options):
     from .profile import ProfileSection
 
     z = np.asarray(section.z) + noise * np.random.default_rng(seed).standard_normal(section.y.size)
-    keep = dict(curve=section.curve, label=section.label, source=section.source)
+    keep = {"curve": section.curve, "label": section.label, "source": section.source}
     keep.update(options)
     if "spline" not in keep:
         keep["spline"] = section.spline
@@ -452,7 +452,7 @@ def show_segments(sections, section=3, noise_um=0.0, min_width_mm=1.0, curvature
     from .plotting import SEGMENT_COLOURS
 
     base = sections[int(section)]
-    opts = dict(spline=spline, min_width=min_width_mm * 1e-3, curvature_threshold=curvature_threshold)
+    opts = {"spline": spline, "min_width": min_width_mm * 1e-3, "curvature_threshold": curvature_threshold}
     if spline == "smoothing":
         opts["lam"] = lam
     sec = noisy_section(base, noise_um * 1e-6, seed, **opts)
@@ -571,8 +571,7 @@ def show_node_interpolation(surface, segment=0, t=0.5, S=12.0, samples=300):
     name = _roman(segment)
     print(f"interpolated point: y = {1000 * p[0]:.4f} mm, z = {1000 * p[1]:.4f} mm "
           f"(segment {name}, t = {t:.2f}, S = {S:.2f} m)")
-    print(f"global point r = R(S) + A(S)·[0, y, z] = "
-          f"{np.array2string(np.round(r, 4) + 0.0, precision=4, floatmode='fixed')} m"
+    print("global point r = R(S) + A(S)·[0, y, z] = [" + ", ".join(f"{v:.6f}" for v in r) + "] m"
           + ("" if inside else "  (beyond the sections: the swept end)"))
 
     col = SEGMENT_COLOURS[segment % len(SEGMENT_COLOURS)]
@@ -872,7 +871,6 @@ def show_spline_choice(curve, sections, profile="cubic", longitudinal="cubic", p
     import matplotlib.pyplot as plt
 
     from .plotting import plot_creases
-
     from .surface import SwitchSurface
 
     ref = SwitchSurface(curve, _with_kind(sections, "cubic"))

@@ -121,7 +121,7 @@ def test_profile_widget_follows_section_and_kind(demo_switch):
 def test_profile_overshoot_of_a_known_ringing_spline():
     # a step sampled at 0, 1, 2, 3, 4: the not-a-knot cubic rings, pchip does not
     sec = ss.ProfileSection(0.0, [0, 1, 2, 3, 4, 5], [0, 0, 0, 1, 1, 1])
-    over, at = widgets.profile_overshoot(sec, per_interval=400)
+    over, _ = widgets.profile_overshoot(sec, per_interval=400)
     assert over == pytest.approx(_brute_overshoot(sec, 2000), rel=1e-3)
     assert over > 0.01
     assert widgets.profile_overshoot(sec.with_spline("pchip"))[0] <= 1e-15
@@ -152,3 +152,88 @@ def test_segments_widget_noise_and_suppression(demo_switch):
     np.testing.assert_allclose(res["breakpoints"], sections[3].breakpoints, atol=0.2e-3)
     res = w.set(min_width_mm=0.0, curvature_threshold=0.0, spline="smoothing")
     assert res["n_segments"] == 3
+
+
+@pytest.fixture(scope="module")
+def demo_surface(demo_switch):
+    track, sections = demo_switch
+    return ss.SwitchSurface(track.right, sections)
+
+
+def test_node_interpolation_widget_matches_the_surface(demo_surface, capsys):
+    surf = demo_surface
+    w = widgets.node_interpolation_widget(surf)
+    labels = {c.description for c in w.controls.values()}
+    assert {"t", "S"} <= labels
+    assert w.controls["t"].continuous_update is False and w.controls["S"].continuous_update is False
+    res = w.set(t=0.37, S=13.3)
+    np.testing.assert_allclose(res["point"], surf.local_point(0, 0.37, 13.3), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(res["point"], surf.literal_point(0, 0.37, 13.3, local=True), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(res["global"], surf.point(0, 0.37, 13.3), rtol=0, atol=1e-12)
+    line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("interpolated point:")][-1]
+    y_mm, z_mm = (float(v) for v in re.findall(r"[-+]?\d+\.\d+", line)[:2])
+    assert y_mm == pytest.approx(1000 * res["y"], abs=6e-5) and z_mm == pytest.approx(1000 * res["z"], abs=6e-5)
+    # at a section the interpolated point is the section's own point (thesis §3.3)
+    for segment in range(surf.n_segments):
+        w.set(segment=segment)
+        for k in (0, 3, 7):
+            sec = surf.sections[k]
+            res = w.set(t=0.62, S=float(sec.S))
+            y0, y1 = sec.segment_ends(segment)
+            y = (1 - 0.62) * y0 + 0.62 * y1
+            np.testing.assert_allclose(res["point"], [y, sec.z(y)], rtol=0, atol=1e-13)
+            np.testing.assert_allclose(res["section_points"][k], [y, sec.z(y)], rtol=0, atol=1e-15)
+
+
+def test_node_interpolation_other_longitudinal_kinds(demo_switch):
+    track, sections = demo_switch
+    for kind in ("pchip", "linear"):
+        surf = ss.SwitchSurface(track.right, sections, longitudinal=kind)
+        res = widgets.show_node_interpolation(surf, 2, 0.8, 19.0)
+        np.testing.assert_allclose(res["point"], surf.local_point(2, 0.8, 19.0), rtol=0, atol=1e-13)
+    # linear: exactly the chord between the two neighbouring sections
+    k = np.searchsorted(surf.S_sections, 19.0) - 1
+    a, b = res["section_points"][k], res["section_points"][k + 1]
+    u = (19.0 - surf.S_sections[k]) / (surf.S_sections[k + 1] - surf.S_sections[k])
+    np.testing.assert_allclose(res["point"], (1 - u) * a + u * b, rtol=0, atol=1e-15)
+
+
+def test_surface_widget_grid_and_creases(demo_surface):
+    surf = demo_surface
+    w = widgets.surface_widget(surf)
+    assert w.controls["resolution"].continuous_update is False
+    res = w.set(segment=1, resolution=6, view="from above")
+    assert res["segments"] == [1] and res["n_points"] == 6 * 48
+    grid = res["grid"]
+    np.testing.assert_allclose(grid.local[0, :, 0], surf.local_point(1, 0.0, grid.S), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(grid.points[0, 5, 3], surf.point(1, grid.t[3], grid.S[5]), rtol=0, atol=1e-12)
+    assert res["z_range"] == (grid.local[..., 1].min(), grid.local[..., 1].max())
+    # the largest crease, recomputed from the normals on both sides of each join
+    S = np.union1d(np.linspace(surf.S_sections[0], surf.S_sections[-1], 401), surf.S_sections)
+    worst = max(np.arccos(np.clip(np.einsum("si,si->s", surf.normal(j, 1.0, S), surf.normal(j + 1, 0.0, S)), -1, 1)).max()
+                for j in range(surf.n_segments - 1))
+    assert res["max_crease"] == pytest.approx(worst, rel=1e-6)
+    res = w.set(segment="all", view="cross-section with normals")
+    assert res["segments"] == [0, 1, 2] and res["n_points"] == 3 * 6 * 48
+
+
+def test_spline_choice_numbers_against_direct_checks(demo_switch, demo_surface):
+    track, sections = demo_switch
+    ref = widgets.spline_choice_numbers(track.right, sections, reference=demo_surface)
+    assert ref["ok"] and ref["normal_change"] == 0 and ref["height_change"] == 0 and ref["curvature_change"] == 0
+    assert ref["normal_jump"] < 1e-6                      # cubic in S: C², no jump across a section
+    # PCHIP along S never leaves the range of the neighbouring section values
+    w = widgets.spline_choice_widget(track.right, sections)
+    assert all(c.description for c in w.controls.values())
+    row = w.set(longitudinal="pchip")
+    assert row["ok"] and row["longitudinal_overshoot"] <= 1e-15 and ref["longitudinal_overshoot"] > 1e-5
+    # a linear longitudinal spline: the height at a section is that of the section itself
+    row = w.set(longitudinal="linear")
+    surf = row["surface"]
+    sec = sections[4]
+    yy = np.linspace(sec.segment_ends(0)[1], sec.segment_ends(0)[0], 7)
+    np.testing.assert_allclose(surf.height(sec.S, yy), sec.z(yy), rtol=0, atol=1e-12)
+    assert row["normal_jump"] > 1e-5                      # C⁰ in S: the normal kinks at the sections
+    # a profile kind without curvature cannot be segmented: reported, not raised
+    bad = widgets.spline_choice_numbers(track.right, sections, profile="linear")
+    assert not bad["ok"] and "zero everywhere" in bad["error"]
