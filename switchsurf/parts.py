@@ -1032,18 +1032,36 @@ def _first_root(poly, lo, hi, flo):
     return u
 
 
-def _point_polyline_distance(pts, poly, chunk=512):
-    """Distance of each point (n, 2) to a polyline (m, 2)."""
+def _point_polyline_distance(pts, poly):
+    """Distance of each point (n, 2) to a polyline (m, 2), exactly, in O((n + m) log m).
+
+    Let d0 be a point's distance to the nearest polyline vertex (found with a
+    k-d tree) and L the longest polyline segment. The nearest point of the
+    polyline is at distance d <= d0 and lies on a segment both of whose ends
+    are within d + L <= d0 + L, so only the segments next to the vertices
+    within d0 + L need to be measured.
+    """
+    from scipy.spatial import cKDTree
+
     a, b = poly[:-1], poly[1:]
     ab = b - a
     L2 = np.sum(ab * ab, axis=1)
+    L_max = float(np.sqrt(L2.max())) if L2.size else 0.0
     L2[L2 == 0] = 1.0
-    out = np.empty(pts.shape[0])
-    for c0 in range(0, pts.shape[0], chunk):
-        p = pts[c0:c0 + chunk, None, :]
-        t = np.clip(np.sum((p - a) * ab, axis=-1) / L2, 0.0, 1.0)
-        d = p - (a + t[..., None] * ab)
-        out[c0:c0 + chunk] = np.sqrt(np.min(np.sum(d * d, axis=-1), axis=1))
+    tree = cKDTree(poly)
+    d0, _ = tree.query(pts)
+    near = tree.query_ball_point(pts, d0 * (1 + 1e-12) + L_max * (1 + 1e-12) + 1e-300)
+    counts = np.fromiter((len(n) for n in near), dtype=int, count=len(near))
+    vert = np.concatenate([np.asarray(n, dtype=int) for n in near]) if len(near) else np.zeros(0, int)
+    q = np.repeat(np.arange(pts.shape[0]), counts)
+    seg = np.concatenate([vert - 1, vert])
+    q = np.concatenate([q, q])
+    keep = (seg >= 0) & (seg < a.shape[0])
+    seg, q = seg[keep], q[keep]
+    t = np.clip(np.sum((pts[q] - a[seg]) * ab[seg], axis=1) / L2[seg], 0.0, 1.0)
+    d = pts[q] - (a[seg] + t[:, None] * ab[seg])
+    out = d0.copy()
+    np.minimum.at(out, q, np.sqrt(np.sum(d * d, axis=1)))
     return out
 
 

@@ -10,6 +10,7 @@
 - Finite differences for tangents; geometry for normals.
 """
 
+import functools
 import math
 import warnings
 
@@ -101,8 +102,16 @@ class ReferenceScheme:
         return float(b(roots[0])[1])
 
 
+@functools.lru_cache(maxsize=None)
 def _read(name):
+    """The set, read once per test run (a SliceSet is immutable)."""
     return read_slices(contact_dir() / name, profile_scale=scale_for(name))
+
+
+@functools.lru_cache(maxsize=None)
+def _reference(name):
+    """The literal published scheme of a set, built once and shared by the tests against it."""
+    return ReferenceScheme(_read(name))
 
 
 def _queries(surf, n, rng):
@@ -118,7 +127,7 @@ def _queries(surf, n, rng):
 def test_heights_agree_with_the_literal_published_scheme(name):
     sl = _read(name)
     surf = PartsSurface(sl, longitudinal="not-a-knot")
-    ref = ReferenceScheme(sl)
+    ref = _reference(name)
     assert ref.N == surf.n_points
     rng = np.random.default_rng(6)
     S, y = _queries(surf, 120, rng)
@@ -135,7 +144,7 @@ def test_heights_agree_with_the_literal_published_scheme(name):
 def test_points_agree_with_the_literal_published_scheme(name):
     sl = _read(name)
     surf = PartsSurface(sl, longitudinal="not-a-knot")
-    ref = ReferenceScheme(sl)
+    ref = _reference(name)
     rng = np.random.default_rng(1)
     for S in rng.uniform(*surf.S_range, 5):
         b, ok = ref.curve_at(S)
@@ -151,7 +160,7 @@ def test_points_agree_with_the_literal_published_scheme(name):
 def test_resampling_matches_the_reference(name):
     sl = _read(name)
     surf = PartsSurface(sl, longitudinal="not-a-knot")
-    ref = ReferenceScheme(sl)
+    ref = _reference(name)
     for k, (j0, j1, vals) in enumerate(ref.points):
         assert (surf._j0[k], surf._j1[k]) == (j0, j1)
         np.testing.assert_allclose(surf.resampled[k, j0:j1 + 1], vals, rtol=0, atol=1e-12)
@@ -176,6 +185,32 @@ def test_surface_reproduces_every_raw_slice(name):
     dev = max(surf.slice_deviation(k) for k in range(surf.slices.n_slices)) * 1000
     assert dev < 0.06
     assert dev < DEVIATION_MM[name]
+
+
+def _brute_distance(pts, poly):
+    """Point-to-polyline distance by measuring every segment (the definition)."""
+    a, b = poly[:-1], poly[1:]
+    ab = b - a
+    L2 = np.sum(ab * ab, axis=1)
+    L2[L2 == 0] = 1.0
+    p = pts[:, None, :]
+    t = np.clip(np.sum((p - a) * ab, axis=-1) / L2, 0.0, 1.0)
+    return np.sqrt(np.min(np.sum((p - (a + t[..., None] * ab)) ** 2, axis=-1), axis=1))
+
+
+def test_slice_deviation_measures_the_distance_to_every_segment():
+    from switchsurf.parts import _point_polyline_distance
+
+    rng = np.random.default_rng(4)
+    walk = np.cumsum(rng.normal(size=(300, 2)), axis=0)           # crossing, uneven polyline
+    pts = rng.uniform(walk.min(axis=0), walk.max(axis=0), (1500, 2))
+    np.testing.assert_array_equal(_point_polyline_distance(pts, walk), _brute_distance(pts, walk))
+    surf = from_slices(_read("cross_nose.slcs"))
+    k = 4
+    v = np.linspace(surf._j0[k], surf._j1[k], (surf._j1[k] - surf._j0[k]) * 8 + 1)
+    curve = surf.local_point_v(v, np.full(v.shape, surf.slices.S[k]))
+    raw = surf.slices.profiles[k]
+    assert surf.slice_deviation(k) == np.max(_brute_distance(raw, curve))
 
 
 @pytest.mark.parametrize("name", sorted(SETS))
