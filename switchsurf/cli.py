@@ -161,7 +161,7 @@ def _build_slices(args):
                           ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale)
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
     write_mesh(args.out, mesh)
-    angle, join, S = surface.max_crease()
+    angle = surface.max_crease()[0]
     full = surface.n_segments * args.n_S * args.n_t
     absent = f", {full - mesh.n_vertices} samples of absent parts left out" if mesh.n_vertices < full else ""
     print(f"wrote {args.out}: {mesh.n_vertices} vertices, {mesh.n_faces} quads, {surface.n_segments} parts, "

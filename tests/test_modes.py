@@ -35,7 +35,7 @@ def _grid(thesis, dS, dy):
 
 
 def test_slices_of_the_demo_keep_side_nodes_and_breakpoints(demo_modes):
-    track, sections, sl, surf = demo_modes
+    _, sections, sl, _ = demo_modes
     assert sl.n_slices == 8 and sl.n_parts == 3 and sl.side == "right"
     np.testing.assert_array_equal(sl.S, [s.S for s in sections])
     for k, sec in enumerate(sections):
@@ -51,7 +51,7 @@ def test_slices_of_the_demo_keep_side_nodes_and_breakpoints(demo_modes):
 
 
 def test_parts_are_the_segments_on_the_same_curve(demo_modes):
-    track, sections, sl, surf = demo_modes
+    track, sections, _, surf = demo_modes
     thesis = SwitchSurface(track.right, sections)
     assert surf.longitudinal == "not-a-knot" and surf.n_segments == thesis.n_segments == 3
     for k, sec in enumerate(sections):
@@ -66,7 +66,7 @@ def test_parts_are_the_segments_on_the_same_curve(demo_modes):
 
 
 def test_both_modes_reproduce_the_sections(demo_modes):
-    track, sections, sl, surf = demo_modes
+    track, sections, _, surf = demo_modes
     thesis = SwitchSurface(track.right, sections)
     worst_thesis = worst_parts = worst_between = 0.0
     for sec in sections:
@@ -82,7 +82,7 @@ def test_both_modes_reproduce_the_sections(demo_modes):
 
 def test_how_far_the_modes_differ_between_the_sections(demo_modes):
     """y-linear t (thesis) against arc-length parts: up to 0.16 mm; arc-length t: micrometres."""
-    track, sections, sl, surf = demo_modes
+    track, sections, _, surf = demo_modes
     thesis = SwitchSurface(track.right, sections)
     SS, Y = _grid(thesis, 0.25, 0.25e-3)
     d = np.abs(thesis.height(SS, Y) - surf.height(SS, Y))

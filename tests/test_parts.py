@@ -102,13 +102,13 @@ class ReferenceScheme:
         return float(b(roots[0])[1])
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _read(name):
     """The set, read once per test run (a SliceSet is immutable)."""
     return read_slices(contact_dir() / name, profile_scale=scale_for(name))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _reference(name):
     """The literal published scheme of a set, built once and shared by the tests against it."""
     return ReferenceScheme(_read(name))
