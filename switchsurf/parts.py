@@ -123,6 +123,7 @@ import numpy as np
 from scipy import interpolate, linalg
 
 from . import _geometry as geo
+from ._face import SurfaceFace
 from .errors import DomainError, SurfaceError, SwitchSurfWarning
 from .slices import SliceSet, read_slices
 
@@ -282,7 +283,7 @@ class SliceSection:
         return f"<SliceSection {self.label} S={self.S:.6g} m, {self.y.size} points, {self.curve} rail>"
 
 
-class PartsSurface:
+class PartsSurface(SurfaceFace):
     """A switch-and-crossing running surface in parts mode (see the module docstring).
 
     Same public face as :class:`switchsurf.surface.SwitchSurface`: ``segment``
@@ -645,37 +646,6 @@ class PartsSurface:
             return R, dR, A, np.zeros(S.shape + (3, 3))
         return self.curve.position(S), self.curve.position(S, 1), self.curve.frame(S), self.curve.frame(S, 1)
 
-    def point(self, segment, t, S):
-        """Global point R(S) + A(S)·[0, y, z], shape (..., 3), m."""
-        v, _ = self._v(segment, t)
-        v, S = np.broadcast_arrays(v, np.asarray(S, dtype=float))
-        yz = self.local_point_v(v, S)
-        R, _, A, _ = self._frame(S)
-        return R + A[..., :, 1] * yz[..., 0:1] + A[..., :, 2] * yz[..., 1:2]
-
-    def tangents(self, segment, t, S):
-        """Tangent vectors (r_t, r_S), each shape (..., 3).
-
-        ``r_t = A·[0, y_t, z_t]`` with ``y_t = nseg_p · ∂y/∂v``;
-        ``r_S = R′ + A′·[0, y, z] + A·[0, y_S, z_S]``.
-        """
-        v, nseg = self._v(segment, t)
-        v, S, nseg = np.broadcast_arrays(v, np.asarray(S, dtype=float), nseg)
-        yz = self.local_point_v(v, S)
-        yz_t = self.local_point_v(v, S, nu_v=1) * nseg[..., None]
-        yz_S = self.local_point_v(v, S, nu_S=1)
-        _, dR, A, dA = self._frame(S)
-        r_t = A[..., :, 1] * yz_t[..., 0:1] + A[..., :, 2] * yz_t[..., 1:2]
-        r_S = (dR + dA[..., :, 1] * yz[..., 0:1] + dA[..., :, 2] * yz[..., 1:2]
-               + A[..., :, 1] * yz_S[..., 0:1] + A[..., :, 2] * yz_S[..., 1:2])
-        return r_t, r_S
-
-    def normal(self, segment, t, S):
-        """Unit normal, shape (..., 3), pointing away from the rail material."""
-        r_t, r_S = self.tangents(segment, t, S)
-        n = np.cross(r_t, r_S) if self.side == "right" else np.cross(r_S, r_t)
-        return n / np.linalg.norm(n, axis=-1, keepdims=True)
-
     def _jets(self, S, nd):
         """:func:`~switchsurf._geometry.track_jets` of the curve at S (Q,), or of the straight reference line."""
         if self.curve is not None:
@@ -686,8 +656,8 @@ class PartsSurface:
         R = [np.stack([S, np.zeros(Q), np.zeros(Q)], axis=-1), ex, np.zeros((Q, 3))][:nd + 1]
         return R, np.broadcast_to(np.eye(3), (Q, 3, 3)), [np.zeros((Q, 3)) for _ in range(nd)]
 
-    def _global(self, segment, t, S, nd):
-        """r and its derivatives up to order nd (dict of (Q, 3) arrays, see _geometry) and the shape."""
+    def _derivatives(self, segment, t, S, nd):
+        """r and its derivatives up to order nd (dict of (Q, 3) arrays, see _geometry), None, the shape."""
         v, nseg = self._v(segment, t)
         v, S, nseg = np.broadcast_arrays(v, np.asarray(S, dtype=float), nseg)
         shape = v.shape
@@ -696,101 +666,11 @@ class PartsSurface:
         for a in range(nd + 1):
             for b in range(nd + 1 - a):
                 D[:, a, b] = self.local_point_v(v, S, nu_v=a, nu_S=b) * (nseg[:, None] ** a)
-        return geo.global_derivatives(D, self._jets(S, nd), nd), shape
+        return geo.global_derivatives(D, self._jets(S, nd), nd), None, shape
 
-    def _unit_normal(self, r_t, r_S):
+    def _unit_normal(self, seg, r_t, r_S):
         n = np.cross(r_t, r_S) if self.side == "right" else np.cross(r_S, r_t)
         return n / np.linalg.norm(n, axis=-1, keepdims=True)
-
-    def evaluate(self, segment, t, S, second=False):
-        """Point, tangents and normal in one pass, as :meth:`SwitchSurface.evaluate`.
-
-        Returns
-        -------
-        dict of str -> ndarray, each shape (..., 3)
-            ``"point"``, ``"r_t"``, ``"r_S"``, ``"normal"``; with
-            ``second=True`` also ``"r_tt"``, ``"r_tS"``, ``"r_SS"``. NaN where
-            the part is absent.
-        """
-        with np.errstate(invalid="ignore"):
-            g, shape = self._global(segment, t, S, 2 if second else 1)
-            out = {"point": g["r"], "r_t": g["r_t"], "r_S": g["r_S"], "normal": self._unit_normal(g["r_t"], g["r_S"])}
-        if second:
-            out.update(r_tt=g["r_tt"], r_tS=g["r_tS"], r_SS=g["r_SS"])
-        return {k: v.reshape(shape + (3,)) for k, v in out.items()}
-
-    def second_derivatives(self, segment, t, S):
-        """(r_tt, r_tS, r_SS), each shape (..., 3): m per unit t², per unit t, and 1/m."""
-        e = self.evaluate(segment, t, S, second=True)
-        return e["r_tt"], e["r_tS"], e["r_SS"]
-
-    def principal_curvatures(self, segment, t, S):
-        """Principal curvatures and directions, as :meth:`SwitchSurface.principal_curvatures`.
-
-        The same formula (:func:`switchsurf._geometry.principal_curvatures`):
-        κ = H ± √(H² − K) from the fundamental forms with the unit normal of
-        :meth:`normal`; κ < 0 where the surface bends away from the normal (a
-        convex crown), κ > 0 in a valley.
-
-        Returns
-        -------
-        kappa : ndarray, shape (..., 2)
-            Principal curvatures (1/m), ascending; NaN where the part is absent.
-        directions : ndarray, shape (..., 2, 3)
-            Unit tangent directions (global).
-        """
-        with np.errstate(invalid="ignore"):
-            g, shape = self._global(segment, t, S, 2)
-            n = self._unit_normal(g["r_t"], g["r_S"])
-            kappa, dirs = geo.principal_curvatures(g["r_t"], g["r_S"], g["r_tt"], g["r_tS"], g["r_SS"], n)
-        return kappa.reshape(shape + (2,)), dirs.reshape(shape + (2, 3))
-
-    def _S_samples(self, S):
-        if S is None:
-            S = np.union1d(np.linspace(*self.S_range, 401), self._S)
-        return np.asarray(S, dtype=float).ravel()
-
-    def join_creases(self, S=None):
-        """Angle between the normals of neighbouring parts across each join.
-
-        The lateral spline in v runs across all parts of a slice (C² in v),
-        so the joins are tangent continuous wherever both parts are present:
-        the angles are zero to rounding. NaN where either part is absent.
-
-        Parameters
-        ----------
-        S : array_like, shape (n_S,), optional
-            Where to measure (m); default 401 points over the slices plus the
-            slice positions.
-
-        Returns
-        -------
-        S : ndarray, shape (n_S,)
-        angle : ndarray, shape (n_segments − 1, n_S)
-            Crease angle (rad) of join j (between part j and j + 1).
-        """
-        S = self._S_samples(S)
-        m = self.n_segments
-        if m < 2:
-            return S, np.zeros((0, S.size))
-        j = np.arange(m - 1)[:, None]
-        with np.errstate(invalid="ignore"):
-            n0 = self.normal(j, 1.0, S[None, :])
-            n1 = self.normal(j + 1, 0.0, S[None, :])
-        cos = np.einsum("jsi,jsi->js", n0, n1)
-        sin = np.linalg.norm(np.cross(n0, n1), axis=-1)
-        return S, np.arctan2(sin, cos)
-
-    def max_crease(self, S=None):
-        """Largest join crease where both parts are present: (angle in rad, join, S in m).
-
-        (0.0, None, None) when no join is present anywhere.
-        """
-        S, ang = self.join_creases(S)
-        if ang.size == 0 or not np.any(np.isfinite(ang)):
-            return 0.0, None, None
-        j, i = np.unravel_index(int(np.nanargmax(ang)), ang.shape)
-        return float(ang[j, i]), int(j), float(S[i])
 
     def segment_boundaries(self, S):
         """Lateral position y of every feature curve at S (the part ends).
