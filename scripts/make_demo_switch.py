@@ -9,7 +9,8 @@ Files (native ``switchsurf-profiles`` format, right rail, y and z in mm):
 
 - ``demo_switch.csv``: eight sections of the switch at right-rail
   S = 4.0 … 26.0 m, over the zone where the blade rises;
-- ``demo_incoming.csv``: the stock rail alone at S = 2 m, before the toe;
+- ``demo_incoming.csv``: the stock rail alone at S = 2 m, before the toe,
+  at the lateral place y = −5 mm where the sections continue it;
 - ``demo_outgoing.csv``: the blade alone at full height and width at
   S = 28 m, beyond the demo sections.
 
@@ -181,10 +182,15 @@ def _r13_end(y, z, field):
     return float(np.interp(target, s, y))
 
 
-def single_rail(S):
-    """Nodes of one upright-crowned 60E1 head at y = 0 (incoming stock rail, outgoing blade)."""
+def single_rail(y_crown):
+    """Nodes of one inclined 60E1 head with its crown at lateral ``y_crown`` (m).
+
+    The incoming stock rail sits where the sections put it, y = −w(S) (w is
+    W_TOE before the toe), so the switch sections continue the plain rail;
+    the outgoing blade at full width sits at y = 0.
+    """
     y, z = rail_head("60E1", INCLINATION, "right", spacing=SPACING)
-    return y, z
+    return y + y_crown, z
 
 
 def _noisy(z, sigma, rng):
@@ -210,8 +216,8 @@ def build(noise=0.0, seed=0):
         return ProfileSection(S, _rounded(y), _rounded(_noisy(z, sigma, rng)), curve="right", label=label)
 
     switch = [section(k + 1, S, switch_profile(S)) for k, S in enumerate(S_SECTIONS)]
-    incoming = [section(0, S_INCOMING, single_rail(S_INCOMING))]
-    outgoing = [section(len(S_SECTIONS) + 1, S_OUTGOING, single_rail(S_OUTGOING))]
+    incoming = [section(0, S_INCOMING, single_rail(-blade_width(S_INCOMING)))]
+    outgoing = [section(len(S_SECTIONS) + 1, S_OUTGOING, single_rail(0.0))]
     return switch, incoming, outgoing
 
 

@@ -99,8 +99,11 @@ def test_blade_rises_and_widens_while_the_stock_rail_stays(sections):
 
 def test_incoming_and_outgoing_are_single_60e1_heads():
     y, z = rail_head("60E1", 1 / 40, "right", spacing=0.5e-3)
-    for name in FILES[1:]:
+    # the incoming stock rail sits where the first sections put it (5 mm to the
+    # field side of the blade's gauge face), the outgoing blade at y = 0
+    for name, shift in zip(FILES[1:], (-5e-3, 0.0)):
         (sec,) = read_profiles(DATA / name)
+        sec = sec.replace(y=np.asarray(sec.y) - shift)
         assert sec.n_segments == 1 and list(sec.segment_signs) == [-1]
         np.testing.assert_allclose(sec.y, y, atol=0.051e-6)
         np.testing.assert_allclose(np.asarray(sec.z), z, atol=0.051e-6)
