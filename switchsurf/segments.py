@@ -333,7 +333,7 @@ def check_segment_counts(sections, expected=None):
             expected = None
         else:
             expected = max(tally, key=lambda c: (tally[c], c == 3))
-    bad = [i for i, c in enumerate(counts) if c != expected]
+    bad = [i for i, c in enumerate(counts) if c is None or c != expected]
     if not bad:
         return expected
     lines = []

@@ -6,6 +6,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy import interpolate, optimize
 
+import switchsurf as ss
 from switchsurf import ProfileSection, SegmentationError, check_segment_counts
 from switchsurf.segments import curvature_runs, segment_profile, sign_changes
 
@@ -165,3 +166,13 @@ def test_check_segment_counts_reports_unsegmentable_sections():
     secs = [ProfileSection(1.0, Y, Z), ProfileSection(2.0, Y, Z, "linear", label="lin")]
     with pytest.raises(SegmentationError, match="section lin at S = 2 m: z'' of this 'linear' profile is zero"):
         check_segment_counts(secs, expected=3)
+
+
+def test_sections_none_of_which_can_be_segmented_are_refused():
+    y = np.linspace(-0.03, 0.03, 61)
+    linear = [ss.ProfileSection(S, y, 0.01 * y, spline="linear") for S in (1.0, 2.0, 3.0, 4.0)]
+    with pytest.raises(ss.SegmentationError, match="4 of 4 sections"):
+        ss.check_segment_counts(linear)
+    curve = ss.TrackCurve(np.arange(6.0), np.arange(6.0), *([np.zeros(6)] * 5))
+    with pytest.raises(ss.SegmentationError, match="do not split"):
+        ss.SwitchSurface(curve, linear)
