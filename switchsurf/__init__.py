@@ -17,10 +17,10 @@ from .railhead import rail_head  # noqa: F401
 from .io.profiles import read_profiles, write_profiles  # noqa: F401
 from .surface import SwitchSurface  # noqa: F401
 from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv  # noqa: F401
-
 from .io.contact import read_slcs, read_prr, read_ban, read_txt, read_profile as read_contact_profile  # noqa: F401
 from .io.contact import write_slcs, write_prr  # noqa: F401
 from .slices import SliceSet, read_slices  # noqa: F401
 from .parts import PartsSurface  # noqa: F401
+from . import demo  # noqa: F401  (ss.demo.load(): the bundled demo switch)
 
 __version__ = "0.1.0"
