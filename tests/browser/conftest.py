@@ -61,7 +61,10 @@ CHROMIUM_FLAGS = [
 
 SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
 NOTEBOOK_LOAD_TIMEOUT = 20_000  # ms per attempt, kernel start + every cell run + widgets drawn
-NOTEBOOK_LOAD_ATTEMPTS = 3
+# Voilà now and then never receives a cell's execute reply although the
+# kernel has finished (an open upstream problem; about one load in 6-20 here),
+# so a page that has not shown its widgets in time is loaded again.
+NOTEBOOK_LOAD_ATTEMPTS = 4
 UPDATE_TIMEOUT = 20_000  # ms, one slider move -> new text and figure
 
 HOW_TO_ENABLE = (
