@@ -16,29 +16,16 @@ baseline, so a busy machine slows both sides.
 from __future__ import annotations
 
 import argparse
-import os
 import pathlib
-import platform
-import time
 
 import numpy as np
-import scipy
 from scipy.interpolate import NdBSpline
 
 import switchsurf as ss
+from _timing import best_interleaved, machine
 from switchsurf.parts import PartsSurface
 
 DATA = pathlib.Path(ss.__file__).resolve().parent / "data" / "contact"
-
-
-def best_interleaved(funcs, repeat):
-    best = [np.inf] * len(funcs)
-    for _ in range(repeat):
-        for i, f in enumerate(funcs):
-            t0 = time.perf_counter()
-            f()
-            best[i] = min(best[i], time.perf_counter() - t0)
-    return best
 
 
 def main():
@@ -46,8 +33,7 @@ def main():
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
     repeat = 2 if args.quick else 5
-    print(f"{platform.platform()}; {os.cpu_count()} CPUs; Python {platform.python_version()}, "
-          f"numpy {np.__version__}, scipy {scipy.__version__}")
+    print(machine())
 
     path = DATA / "uk_interrupt_v1.slcs"
     sf = ss.read_slcs(path)

@@ -20,41 +20,15 @@ each the best of several repetitions, so a busy machine slows both sides.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import sys
 import time
 
 import numpy as np
-import scipy
 from scipy.interpolate import NdBSpline
 
 from switchsurf.surface import SwitchSurface
 
-
-def machine():
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return (f"{platform.platform()}; {cpu}; {os.cpu_count()} CPUs; Python {platform.python_version()}, "
-            f"numpy {np.__version__}, scipy {scipy.__version__}")
-
-
-def best_interleaved(funcs, repeat):
-    """Best wall time of each function, running them in turn ``repeat`` times."""
-    best = [np.inf] * len(funcs)
-    for _ in range(repeat):
-        for i, f in enumerate(funcs):
-            t0 = time.perf_counter()
-            f()
-            best[i] = min(best[i], time.perf_counter() - t0)
-    return best
+from _timing import best_interleaved, machine
 
 
 def load_demo():
