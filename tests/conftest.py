@@ -1,9 +1,7 @@
 import pathlib
 
-import numpy as np
 import pytest
 
-import switchsurf as ss
 
 #: The shared data folder beside the repository (absent on some machines).
 SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared"

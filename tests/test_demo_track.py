@@ -7,7 +7,6 @@ import warnings
 import numpy as np
 import pytest
 
-import switchsurf as ss
 from switchsurf.demo import load_track, track_path, track_summary
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

@@ -7,7 +7,6 @@ computation from the slider readouts (SciPy for the rotations).
 """
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
