@@ -12,7 +12,10 @@ from switchsurf import ProfileError, rail_head
 from switchsurf.railhead import head_arcs
 
 SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared"
-PRR = SHARED / "data" / "contact" / "MBench_UIC60_v3.prr"
+# The benchmark rail ships unchanged with the package's CONTACT data; the
+# shared folder beside the repository is the fallback for a trimmed install.
+SHIPPED = pathlib.Path(__file__).resolve().parents[1] / "switchsurf" / "data" / "contact" / "MBench_UIC60_v3.prr"
+PRR = SHIPPED if SHIPPED.exists() else SHARED / "data" / "contact" / "MBench_UIC60_v3.prr"
 
 
 def test_60e1_arc_centres_follow_from_tangency_as_published():
@@ -105,8 +108,8 @@ def _read_prr_points(path):
     return np.array(points) * (1000.0 / factor)
 
 
-@pytest.mark.skipif(not PRR.exists(), reason=f"benchmark data not found: {PRR} (the ../shared folder "
-                    "next to the repository holds the public CONTACT test profiles)")
+@pytest.mark.skipif(not PRR.exists(), reason=f"benchmark data not found: {PRR} (it ships in switchsurf/data/contact/; "
+                    "the ../shared folder next to the repository holds it too)")
 def test_60e1_at_1_in_40_matches_the_manchester_benchmark_rail():
     ref = _read_prr_points(PRR)
     y, z = rail_head("60E1", 1 / 40, "right", spacing=5e-6)
