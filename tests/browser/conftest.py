@@ -61,9 +61,10 @@ CHROMIUM_FLAGS = [
 
 SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
 NOTEBOOK_LOAD_TIMEOUT = 20_000  # ms per attempt, kernel start + every cell run + widgets drawn
-# Voilà now and then never receives a cell's execute reply although the
-# kernel has finished (an open upstream problem; about one load in 6-20 here),
-# so a page that has not shown its widgets in time is loaded again.
+# Voilà now and then never finishes a page although the kernel has run every
+# cell (about one browser load in five here, with ipykernel 6 and 7 alike;
+# waiting 45 s instead of 20 s does not help), so a page that has not shown
+# its widgets in time is loaded again.
 NOTEBOOK_LOAD_ATTEMPTS = 4
 UPDATE_TIMEOUT = 20_000  # ms, one slider move -> new text and figure
 
