@@ -60,12 +60,13 @@ CHROMIUM_FLAGS = [
 ]
 
 SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
-NOTEBOOK_LOAD_TIMEOUT = 20_000  # ms per attempt, kernel start + every cell run + widgets drawn
-# Voilà now and then never finishes a page although the kernel has run every
-# cell (about one browser load in five here, with ipykernel 6 and 7 alike;
-# waiting 45 s instead of 20 s does not help), so a page that has not shown
-# its widgets in time is loaded again.
-NOTEBOOK_LOAD_ATTEMPTS = 4
+NOTEBOOK_LOAD_TIMEOUT = 15_000  # ms per attempt, kernel start + every cell run + widgets drawn
+# Voilà now and then never finishes a page: the kernel starts and nothing
+# more happens (from one browser load in five to one in two here, with
+# ipykernel 6 and 7 alike; waiting 45 s instead of 20 s does not help). A
+# good load takes well under 15 s, so a page that has not shown its widgets
+# by then is loaded again, with a new kernel, up to 8 times.
+NOTEBOOK_LOAD_ATTEMPTS = 8
 UPDATE_TIMEOUT = 20_000  # ms, one slider move -> new text and figure
 
 HOW_TO_ENABLE = (
