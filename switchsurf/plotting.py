@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .surface import segment_name
+
 #: One colour per curve, used wherever curves are drawn.
 CURVE_COLOURS = {"center": "0.35", "left": "tab:blue", "right": "tab:red"}
 
@@ -270,7 +272,7 @@ def plot_surface(surface, ax=None, *, segments=None, n_t=15, n_S=120, S=None, vi
             ax.plot(np.full_like(yy, S_k), 1000 * yy, 1000 * sec.z(yy), color="k", lw=0.8)
     _local_axes_3d(ax)
     ax.view_init(*SURFACE_VIEWS[view])
-    names = ", ".join(("I", "II", "III", "IV", "V", "VI")[j] if j < 6 else str(j + 1) for j in segs)
+    names = ", ".join(segment_name(j) for j in segs)
     ax.set_title(f"switch surface, segment{'s' if len(segs) > 1 else ''} {names} "
                  f"({n_t} × {grid.S.size} points each; black: the sections)")
     return fig
@@ -294,10 +296,9 @@ def plot_creases(surface, ax=None, *, S=None):
     else:
         fig = ax.figure
     S, ang = surface.join_creases(S)
-    roman = ("I", "II", "III", "IV", "V", "VI", "VII")
     for j in range(ang.shape[0]):
         ax.plot(S, 1000 * ang[j], color=SEGMENT_COLOURS[(j + 1) % len(SEGMENT_COLOURS)],
-                label=f"join {roman[j]}|{roman[j + 1]}")
+                label=f"join {segment_name(j)}|{segment_name(j + 1)}")
     for S_k in surface.S_sections:
         ax.axvline(S_k, color="0.8", lw=0.8, zorder=0)
     ax.set(xlabel="S (m)", ylabel="crease angle (mrad)",

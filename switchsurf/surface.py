@@ -44,12 +44,12 @@ from . import _evaluate as ev
 from .errors import DomainError, SegmentationError, SurfaceError
 from . import _geometry as geo
 from ._face import SurfaceFace
-from .segments import check_segment_counts
+from .segments import ROMAN, check_segment_counts
 from .splines import MIN_NODES, check_kind, is_linear, make_spline
 
 __all__ = ["SwitchSurface", "SurfaceGrid", "SEGMENT_NAMES", "segment_name"]
 
-SEGMENT_NAMES = ("I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X")
+SEGMENT_NAMES = ROMAN
 
 #: Slack (m) when a query S is compared with the first and last section, so
 #: that S computed by floating-point arithmetic at an end is accepted.
