@@ -1,16 +1,18 @@
 """Notebook controls for the course: thin ipywidgets over pure functions.
 
-Each ``*_widget`` function returns an :class:`Interactive` (an
-``ipywidgets.interactive`` with ``continuous_update=False`` sliders) whose
-callback is a ``show_*`` function of this module. The ``show_*`` functions
+Each ``*_widget`` function returns an :class:`Interactive` (controls with
+``continuous_update=False`` and an output area) whose callback is a
+``show_*`` function of this module. The ``show_*`` functions
 are plain: they print a few rounded numbers, draw a matplotlib figure and
 return a dict of the numbers, so pytest can call them, or set a slider's
 value and read ``widget.result``, without a notebook.
 
-ipywidgets shows an exception raised in a callback inside the widget's output
-area, where a test runner cannot see it. :class:`Interactive` re-raises it
-(as :class:`WidgetCallbackError`) after it has been shown, so a broken
-callback fails the notebook cell that created or moved the widget.
+An exception raised in a callback is shown in the widget's output area,
+where a test runner cannot see it; :class:`Interactive` also re-raises it
+(as :class:`WidgetCallbackError`), so a broken callback fails the notebook
+cell that created or moved the widget. :class:`Interactive` catches what a
+callback prints and draws in the kernel and fills the output area itself,
+so headless executors (nbconvert, Voilà, myst-nb) never stall on it.
 """
 
 from __future__ import annotations
@@ -50,56 +52,166 @@ class WidgetCallbackError(RuntimeError):
     """A widget's callback raised; the original exception is the ``__cause__``."""
 
 
-def _interactive_base():
-    from ipywidgets import interactive
+def _vbox():
+    from ipywidgets import VBox
 
-    return interactive
+    return VBox
 
 
-class Interactive(_interactive_base()):
-    """``ipywidgets.interactive`` that re-raises callback exceptions.
+class Interactive(_vbox()):
+    """Controls, a callback and an output area: ``ipywidgets.interactive`` without its capture.
 
-    Parameters are those of :func:`ipywidgets.interactive`. ``result`` holds
-    the callback's last return value; ``controls`` maps argument names to
-    their widgets.
+    ``Interactive(f, name=control, ...)`` calls ``f(**values)`` once at
+    creation and again whenever a control's value changes. Each control is an
+    ipywidgets value widget (a slider, a dropdown) or ``ipywidgets.fixed``
+    for a constant argument.
+
+    What the callback prints and displays (its figures included) is caught
+    in the kernel and written into the output area as the widget's
+    ``outputs`` state. ``ipywidgets.interactive`` instead renders inside
+    ``with output:``, which asks the front end to capture messages by their
+    ``msg_id``; a headless executor (nbclient, which ``jupyter nbconvert
+    --execute``, Voilà and myst-nb use) imitates that front end by sending a
+    ``comm_msg`` on the shell channel for every captured output, while it
+    waits on the same socket for the cell's ``execute_reply``. That send
+    swallows the socket's wake-up when the reply has just arrived, and the
+    executor then waits forever (nbclient issue 312). Filling ``outputs``
+    directly needs no capture by the front end, so there is nothing to race.
+
+    Attributes
+    ----------
+    result
+        The callback's last return value.
+    controls : dict
+        Argument name -> control widget (``fixed`` arguments left out).
+    out : ipywidgets.Output
+        The output area; ``out.outputs`` holds what the last call printed
+        and displayed, as nbformat output dicts.
+    error : Exception or None
+        The exception of the last call, if it raised.
+
+    Raises
+    ------
+    WidgetCallbackError
+        From the constructor, :meth:`update` or a control's value change when
+        the callback raises; the traceback is also shown in the output area.
+        A broken callback therefore fails the notebook cell that created or
+        moved the widget, under nbval as in a browser.
     """
 
     def __init__(self, f, **kwargs):
-        self.error = None
+        from ipywidgets import Output, ValueWidget, fixed
 
-        def guarded(**kw):
-            try:
-                return f(**kw)
-            except Exception as exc:
-                self.error = exc
-                raise
-
-        guarded.__name__ = getattr(f, "__name__", "callback")
-        guarded.__doc__ = f.__doc__
-        import inspect
-
-        guarded.__signature__ = inspect.signature(f)
-        super().__init__(guarded, **kwargs)
+        controls, constants = {}, {}
+        for name, value in kwargs.items():
+            if isinstance(value, fixed):
+                constants[name] = value.value
+            elif isinstance(value, ValueWidget):
+                controls[name] = value
+            else:
+                raise TypeError(f"Interactive: argument {name!r} is {type(value).__name__}; pass a control "
+                                "widget (slider, dropdown) or ipywidgets.fixed(value) for a constant")
+        out = Output()
+        super().__init__(children=[*controls.values(), out])
+        self.add_class("widget-interact")
+        self.f, self.out, self.result, self.error = f, out, None, None
+        self._controls, self._constants = controls, constants
+        for control in controls.values():
+            control.observe(self._on_change, names="value")
+        self.update()
 
     @property
     def controls(self):
         """dict of argument name -> control widget (``fixed`` arguments left out)."""
-        from ipywidgets import Widget
+        return dict(self._controls)
 
-        return {w._kwarg: w for w in self.kwargs_widgets if isinstance(w, Widget)}
+    @property
+    def kwargs(self):
+        """The arguments of the next call: constants and the controls' current values."""
+        return {**self._constants, **{name: w.value for name, w in self._controls.items()}}
+
+    @property
+    def stdout(self):
+        """What the last call printed to standard output (str)."""
+        return "".join(o.get("text", "") for o in self.out.outputs
+                       if o.get("output_type") == "stream" and o.get("name") == "stdout")
+
+    def _on_change(self, change):
+        self.update()
 
     def update(self, *args):
+        """Call the callback with the current values and show what it printed and drew."""
         self.error = None
-        super().update(*args)
+        with _Capture() as capture:
+            try:
+                result = self.f(**self.kwargs)
+            except Exception as exc:  # shown in the output area, then re-raised
+                self.error = exc
+        self.out.outputs = tuple(capture.outputs(self.error))
         if self.error is not None:
-            err, self.error = self.error, None
-            raise WidgetCallbackError(f"the widget's callback failed: {err!r}") from err
+            raise WidgetCallbackError(f"the widget's callback failed: {self.error!r}") from self.error
+        self.result = result
+        return result
 
     def set(self, **values):
         """Set controls by argument name (each triggers the callback); returns ``result``."""
+        unknown = sorted(set(values) - set(self._controls))
+        if unknown:
+            raise KeyError(f"no control named {', '.join(map(repr, unknown))}; "
+                           f"the controls are {', '.join(map(repr, self._controls))}")
         for name, value in values.items():
-            self.controls[name].value = value
+            self._controls[name].value = value
         return self.result
+
+
+class _Capture:
+    """Catch stdout, stderr and rich displays in the kernel, as nbformat output dicts.
+
+    IPython's ``capture_output`` swaps ``sys.stdout``/``sys.stderr`` and the
+    shell's display publisher (so a figure shown by the inline backend is
+    caught too); outside IPython only the streams are caught.
+    """
+
+    def __enter__(self):
+        from IPython.utils.capture import capture_output
+
+        self._cm = capture_output(stdout=True, stderr=True, display=True)
+        self._captured = self._cm.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        self._cm.__exit__(*exc)
+        return False
+
+    def outputs(self, error=None):
+        import base64
+
+        out = []
+        for name, text in (("stdout", self._captured.stdout), ("stderr", self._captured.stderr)):
+            if text:
+                out.append({"output_type": "stream", "name": name, "text": text})
+        for rich in self._captured.outputs:
+            data = {mime: base64.b64encode(v).decode("ascii") if isinstance(v, bytes) else v
+                    for mime, v in rich.data.items()}
+            out.append({"output_type": "display_data", "data": data, "metadata": rich.metadata or {}})
+        if error is not None:
+            out.append(_error_output(error))
+        return out
+
+
+def _error_output(error):
+    """An nbformat ``error`` output for ``error``, formatted as IPython shows tracebacks."""
+    import traceback
+
+    from IPython import get_ipython
+
+    shell = get_ipython()
+    if shell is not None:
+        lines = shell.InteractiveTB.structured_traceback(type(error), error, error.__traceback__)
+    else:
+        lines = traceback.format_exception(type(error), error, error.__traceback__)
+    return {"output_type": "error", "ename": type(error).__name__, "evalue": str(error),
+            "traceback": list(lines)}
 
 
 def slider(value, lo, hi, step, description, readout_format=".3f"):

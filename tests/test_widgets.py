@@ -170,7 +170,7 @@ def test_node_interpolation_widget_matches_the_surface(demo_surface, capsys):
     np.testing.assert_allclose(res["point"], surf.local_point(0, 0.37, 13.3), rtol=0, atol=1e-13)
     np.testing.assert_allclose(res["point"], surf.literal_point(0, 0.37, 13.3, local=True), rtol=0, atol=1e-13)
     np.testing.assert_allclose(res["global"], surf.point(0, 0.37, 13.3), rtol=0, atol=1e-12)
-    line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("interpolated point:")][-1]
+    line = [ln for ln in w.stdout.splitlines() if ln.startswith("interpolated point:")][-1]
     y_mm, z_mm = (float(v) for v in re.findall(r"[-+]?\d+\.\d+", line)[:2])
     assert y_mm == pytest.approx(1000 * res["y"], abs=6e-5) and z_mm == pytest.approx(1000 * res["z"], abs=6e-5)
     # at a section the interpolated point is the section's own point (thesis §3.3)
