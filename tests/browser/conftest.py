@@ -60,13 +60,13 @@ CHROMIUM_FLAGS = [
 ]
 
 SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
-NOTEBOOK_LOAD_TIMEOUT = 15_000  # ms per attempt, kernel start + every cell run + widgets drawn
-# Voilà now and then never finishes a page: the kernel starts and nothing
-# more happens (from one browser load in five to one in two here, with
-# ipykernel 6 and 7 alike; waiting 45 s instead of 20 s does not help). A
-# good load takes well under 15 s, so a page that has not shown its widgets
-# by then is loaded again, with a new kernel, up to 8 times.
-NOTEBOOK_LOAD_ATTEMPTS = 8
+# A page is loaded once. Kernel start, every cell run and the widgets drawn
+# take 3-10 s here; a page that has not shown its widgets within this bound
+# has stalled, and the test fails with the page's screenshot and the log of
+# Voilà and its kernel. (Stalls came from the Output-widget capture of
+# ipywidgets.interactive under Voilà's executor; switchsurf.widgets.Interactive
+# fills its output area itself, see tests/test_notebook_execution.py.)
+NOTEBOOK_LOAD_TIMEOUT = 60_000  # ms
 UPDATE_TIMEOUT = 20_000  # ms, one slider move -> new text and figure
 
 HOW_TO_ENABLE = (
@@ -118,17 +118,11 @@ def _fresh_screenshots():
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
 
 
-#: Page loads that stalled and were retried (reported at the end of the run).
-RELOADS: list[str] = []
-
-
 def pytest_terminal_summary(terminalreporter):
     if SCREENSHOTS.is_dir():
         n = sum(1 for _ in SCREENSHOTS.rglob("*.png"))
         terminalreporter.write_sep("-", "browser screenshots")
         terminalreporter.write_line(f"{n} screenshots in {SCREENSHOTS}")
-    for line in RELOADS:
-        terminalreporter.write_line(f"reloaded: {line}")
 
 
 # --------------------------------------------------------------------------- server
@@ -379,28 +373,18 @@ def open_notebook(page, voila_server, request) -> Callable[[str | Path], Noteboo
         shots = SCREENSHOTS / name
         shots.mkdir(parents=True, exist_ok=True)
         # Voilà runs the notebook on the server while it streams the page.
-        # Now and then (about one load in twenty here, in Voilà 0.5 with
-        # nbclient 0.11) its executor misses a cell's execute_reply and the
-        # page never completes, although the kernel has finished. Such a
-        # load is abandoned and the page loaded again, with a new kernel; the
-        # retries are listed at the end of the run.
-        url = voila_server.render_url(path)
-        for attempt in range(1, NOTEBOOK_LOAD_ATTEMPTS + 1):
-            page.goto(url, wait_until="commit", timeout=NOTEBOOK_LOAD_TIMEOUT)
-            try:
-                expect(page.locator(wait_for).first).to_be_visible(timeout=NOTEBOOK_LOAD_TIMEOUT)
-                expect(page.locator(".widget-output img").first).to_be_visible(
-                    timeout=NOTEBOOK_LOAD_TIMEOUT)
-                break
-            except AssertionError:
-                if attempt == NOTEBOOK_LOAD_ATTEMPTS:
-                    page.screenshot(path=str(shots / "00-failed-to-load.png"), full_page=True)
-                    raise AssertionError(
-                        f"{notebook} did not show its widgets and figure in {attempt} attempts of "
-                        f"{NOTEBOOK_LOAD_TIMEOUT / 1000:.0f} s; Voilà log:\n{voila_server.log_tail()}"
-                    ) from None
-                RELOADS.append(f"{notebook}: no widgets after {NOTEBOOK_LOAD_TIMEOUT / 1000:.0f} s "
-                               f"(attempt {attempt} of {NOTEBOOK_LOAD_ATTEMPTS})")
+        page.goto(voila_server.render_url(path), wait_until="commit", timeout=NOTEBOOK_LOAD_TIMEOUT)
+        try:
+            expect(page.locator(wait_for).first).to_be_visible(timeout=NOTEBOOK_LOAD_TIMEOUT)
+            expect(page.locator(".widget-output img").first).to_be_visible(timeout=NOTEBOOK_LOAD_TIMEOUT)
+        except AssertionError:
+            shot = shots / "00-failed-to-load.png"
+            page.screenshot(path=str(shot), full_page=True)
+            raise AssertionError(
+                f"{notebook} did not show its widgets and figure within "
+                f"{NOTEBOOK_LOAD_TIMEOUT / 1000:.0f} s (screenshot {shot}); log of Voilà and its "
+                f"kernel:\n{voila_server.log_tail()}"
+            ) from None
         nb = NotebookPage(page=page, name=name, shots=shots)
         nb.shot("initial")
         return nb
