@@ -23,7 +23,7 @@ from scipy.interpolate import NdBSpline
 
 import switchsurf as ss
 from _timing import best_interleaved, machine
-from switchsurf.parts import PartsSurface
+from switchsurf.surfaces.parts import PartsSurface
 
 DATA = pathlib.Path(ss.__file__).resolve().parent / "data" / "contact"
 
@@ -57,7 +57,7 @@ def main():
     surf = read_build()
     rng = np.random.default_rng(0)
     n = 100_000
-    S = rng.uniform(*surf.S_range, n)
+    S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], n)   # over the slices
     y = rng.uniform(-0.105, 0.040, n)
     tS = np.concatenate([[surf.S_range[0]] * 3, np.linspace(*surf.S_range, sl.n_slices), [surf.S_range[1]] * 3])
     tv = np.concatenate([[0.0] * 3, np.arange(surf.n_points, dtype=float), [surf.n_points - 1.0] * 3])

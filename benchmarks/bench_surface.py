@@ -26,7 +26,7 @@ import time
 import numpy as np
 from scipy.interpolate import NdBSpline
 
-from switchsurf.surface import SwitchSurface
+from switchsurf.surfaces import SwitchSurface
 
 from _timing import best_interleaved, machine
 

@@ -14,7 +14,7 @@ forever (with no timeout) although the reply sits in the socket.
 prints, for five tries each, whether the waiting poll woke up, without and
 with a synchronous send between the reply's arrival and the event loop's
 next turn. switchsurf's widgets avoid the send altogether
-(:class:`switchsurf.widgets.Interactive` fills its output area in the kernel).
+(:class:`switchsurf.course.widgets.Interactive` fills its output area in the kernel).
 """
 
 import asyncio

@@ -4,23 +4,54 @@ Builds the surface of a switch by skinning measured cross-sections placed
 along a track curve, as in I. Mokhtarian, "A computational model for switch
 surfaces", M.S. thesis, Northern Illinois University, 2015; and goes beyond
 it for measured switch-and-crossing data. Lengths in metres, angles in radians.
+
+The package is layered, imports going one way only: the core (rotations,
+track curves, splines, profile sections, segments, rail heads) →
+:mod:`switchsurf.surfaces` → :mod:`switchsurf.io` and :mod:`switchsurf.export`
+→ :mod:`switchsurf.course` → :mod:`switchsurf.cli`. This module gathers the
+public names of all of them.
 """
 
-from .errors import *  # noqa: F401,F403
-from .splines import SPLINE_KINDS, make_spline  # noqa: F401
-from .rotation import Rx, Ry, Rz, rotation_matrix, rotation_matrix_partials, angles_from_matrix  # noqa: F401
-from .track import Track, TrackCurve, TrackDiagnostics  # noqa: F401
-from .io.track import read_track, write_track  # noqa: F401
-from .profile import ProfileSection  # noqa: F401
-from .segments import check_segment_counts, segment_profile, sign_changes  # noqa: F401
-from .railhead import rail_head  # noqa: F401
-from .io.profiles import read_profiles, write_profiles  # noqa: F401
-from .surface import SwitchSurface  # noqa: F401
-from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv  # noqa: F401
-from .io.contact import read_slcs, read_prr, read_ban, read_txt, read_profile as read_contact_profile  # noqa: F401
-from .io.contact import write_slcs, write_prr  # noqa: F401
-from .slices import SliceSet, read_slices  # noqa: F401
-from .parts import PartsSurface  # noqa: F401
-from . import demo  # noqa: F401  (ss.demo.load(): the bundled demo switch)
+from .errors import (ConsistencyWarning, DataFormatError, DomainError, ProfileError, SegmentationError,
+                     SurfaceError, SwitchSurfError, SwitchSurfWarning, TrackError)
+from .splines import SPLINE_KINDS, make_spline
+from .rotation import Rx, Ry, Rz, rotation_matrix, rotation_matrix_partials, angles_from_matrix
+from .track import Track, TrackCurve, TrackDiagnostics
+from .profile import ProfileSection
+from .segments import check_segment_counts, segment_profile, sign_changes
+from .railhead import rail_head
+from .surfaces import RunningSurface, SurfaceGrid, SwitchSurface, PartsSurface, SliceSet
+from .io.track import read_track, write_track
+from .io.profiles import read_profiles, write_profiles
+from .io.simpack import read_prr, write_prr
+from .io.miniprof import read_ban
+from .io.plain import read_txt
+from .io.profile_files import read_profile as read_contact_profile
+from .io.slcs import read_slcs, write_slcs, read_slices, write_slices, surface_from_slices
+from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv
+from .course import demo  # ss.demo.load(): the bundled demo switch (no plotting is imported)
+
+# SwitchSurface.from_slices reads a slices file, which is io's business: the
+# surface classes know no files, so the convenience is bound here, where the
+# layers meet (switchsurf.io.slcs.surface_from_slices).
+SwitchSurface.from_slices = staticmethod(surface_from_slices)
+
+__all__ = [
+    # errors
+    "SwitchSurfError", "DataFormatError", "TrackError", "ProfileError", "SegmentationError", "SurfaceError",
+    "DomainError", "SwitchSurfWarning", "ConsistencyWarning",
+    # core
+    "SPLINE_KINDS", "make_spline", "Rx", "Ry", "Rz", "rotation_matrix", "rotation_matrix_partials",
+    "angles_from_matrix", "Track", "TrackCurve", "TrackDiagnostics", "ProfileSection", "check_segment_counts",
+    "segment_profile", "sign_changes", "rail_head",
+    # surfaces
+    "RunningSurface", "SurfaceGrid", "SwitchSurface", "PartsSurface", "SliceSet",
+    # io and export
+    "read_track", "write_track", "read_profiles", "write_profiles", "read_prr", "write_prr", "read_ban",
+    "read_txt", "read_contact_profile", "read_slcs", "write_slcs", "read_slices", "write_slices",
+    "surface_from_slices", "surface_mesh", "write_mesh", "write_obj", "write_vtk", "write_csv",
+    # the course's demo data
+    "demo",
+]
 
 __version__ = "0.1.0"

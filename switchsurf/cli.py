@@ -6,83 +6,46 @@ Run ``switchsurf --help`` (or ``python -m switchsurf --help``).
 from __future__ import annotations
 
 import argparse
+import math
+import pathlib
 import sys
+import time
 
 from .errors import SwitchSurfError
 
 
 def _demo(args):
-    from .demo import run
+    from .course.demo import run
 
     run(args.out)
     return 0
 
 
-def _parser():
-    p = argparse.ArgumentParser(prog="switchsurf", description=__doc__.splitlines()[0])
-    sub = p.add_subparsers(dest="command", required=True)
-    d = sub.add_parser("demo", help="summarise the bundled demo switch and write its figures")
-    d.add_argument("--out", default="demo-output", help="output folder (default: demo-output)")
-    d.set_defaults(func=_demo)
-    for register in _REGISTRY:
-        register(sub)
-    return p
-
-
-#: Functions that add further subcommands: each takes the subparsers object.
-_REGISTRY = []
-
-
 # --------------------------------------------------------------- build
-class _Progress:
-    """Step messages on stderr, shown only once a job has taken more than a moment (0.5 s)."""
+class _Steps:
+    """Step messages on stderr, once a job has taken more than a moment (0.5 s): a quick
+    job prints nothing but its result."""
 
     def __init__(self, prefix, delay=0.5):
-        import threading
-
-        self.prefix, self.current, self.verbose = prefix, None, False
-        self._lock = threading.Lock()
-        self._timer = threading.Timer(delay, self._wake)
-        self._timer.daemon = True
-        self._timer.start()
-
-    def _say(self, message):
-        print(f"{self.prefix}: {message} ...", file=sys.stderr, flush=True)
-
-    def _wake(self):
-        with self._lock:
-            self.verbose = True
-            if self.current:
-                self._say(self.current)
+        self.prefix, self.delay, self.start = prefix, delay, time.perf_counter()
 
     def __call__(self, message):
-        with self._lock:
-            self.current = message
-            if self.verbose:
-                self._say(message)
-
-    def done(self):
-        self._timer.cancel()
+        if time.perf_counter() - self.start > self.delay:
+            print(f"{self.prefix}: {message} ...", file=sys.stderr, flush=True)
 
 
 def _build(args):
     """``switchsurf build TRACK PROFILES --curve right --out FILE``: surface to a mesh file."""
-    import time
-
-    from .export import surface_mesh, write_mesh
+    from .export import MESH_FORMATS, surface_mesh, write_mesh
     from .io.profiles import read_profiles
     from .io.track import read_track
-    from .surface import SwitchSurface
-
-    import pathlib
-
-    from .export import MESH_FORMATS
+    from .surfaces.thesis import SwitchSurface
 
     if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
         raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
                               fix="name the output file .obj, .vtk or .csv")
     start = time.perf_counter()
-    progress = _Progress("switchsurf build")
+    progress = _Steps("switchsurf build")
     progress(f"reading track {args.track}")
     track = read_track(args.track)
     progress(f"reading profiles {args.profiles}")
@@ -99,15 +62,14 @@ def _build(args):
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
     progress(f"writing {args.out}")
     write_mesh(args.out, mesh)
-    progress.done()
     angle, join, S = surface.max_crease()
     print(f"wrote {args.out}: {mesh.n_vertices} vertices, {mesh.n_faces} quads, {surface.n_segments} segments, "
           f"S = {surface.S_range[0]:.3f}..{surface.S_range[1]:.3f} m, largest join crease "
-          f"{angle * 180 / 3.141592653589793:.3f} deg ({time.perf_counter() - start:.2f} s)")
+          f"{math.degrees(angle):.3f} deg ({time.perf_counter() - start:.2f} s)")
     return 0
 
 
-def _register_build(sub):
+def _add_build(sub):
     from .splines import SPLINE_KINDS
 
     b = sub.add_parser("build", help="build a switch surface from track and profile files and write a mesh",
@@ -131,17 +93,10 @@ def _register_build(sub):
     b.set_defaults(func=_build)
 
 
-_REGISTRY.append(_register_build)
-
-
 def _build_slices(args):
     """``switchsurf build-slices FILE.slcs --out FILE [--track TRACK --curve right]``: parts mode to a mesh."""
-    import math
-    import pathlib
-    import time
-
     from .export import MESH_FORMATS, surface_mesh, write_mesh
-    from .parts import from_slices
+    from .io.slcs import surface_from_slices
 
     if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
         raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
@@ -157,7 +112,7 @@ def _build_slices(args):
         name = args.curve or args.side
         curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
     longitudinal = None if args.longitudinal == "auto" else args.longitudinal
-    surface = from_slices(args.slices, curve=curve, side=args.side, longitudinal=longitudinal,
+    surface = surface_from_slices(args.slices, curve=curve, side=args.side, longitudinal=longitudinal,
                           ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale)
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
     write_mesh(args.out, mesh)
@@ -171,8 +126,8 @@ def _build_slices(args):
     return 0
 
 
-def _register_build_slices(sub):
-    from .parts import LONGITUDINAL_KINDS
+def _add_build_slices(sub):
+    from .surfaces.parts import LONGITUDINAL_KINDS
 
     b = sub.add_parser("build-slices", help="build a parts-mode surface from a CONTACT slices file and write a mesh",
                        description="Build the parts-mode surface (CONTACT's scheme for switches and crossings) "
@@ -196,7 +151,15 @@ def _register_build_slices(sub):
     b.set_defaults(func=_build_slices)
 
 
-_REGISTRY.append(_register_build_slices)
+def _parser():
+    p = argparse.ArgumentParser(prog="switchsurf", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    d = sub.add_parser("demo", help="summarise the bundled demo switch and write its figures")
+    d.add_argument("--out", default="demo-output", help="output folder (default: demo-output)")
+    d.set_defaults(func=_demo)
+    _add_build(sub)
+    _add_build_slices(sub)
+    return p
 
 
 def main(argv=None):

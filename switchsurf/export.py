@@ -1,8 +1,8 @@
 """Meshes of a switch surface and the files ParaView and Blender open.
 
 :func:`surface_mesh` samples every segment of a
-:class:`~switchsurf.surface.SwitchSurface` (or every part of a
-:class:`~switchsurf.parts.PartsSurface`) on a (S, t) grid and joins the
+:class:`~switchsurf.surfaces.SwitchSurface` (or every part of a
+:class:`~switchsurf.surfaces.PartsSurface`) on a (S, t) grid and joins the
 samples into quadrilaterals; the writers put a mesh into
 
 - Wavefront OBJ (``.obj``) with vertex normals and one group per segment
@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import SwitchSurfError
-from .surface import segment_name
+from .segments import segment_name
 
 __all__ = ["Mesh", "surface_mesh", "write_obj", "write_vtk", "write_csv", "write_mesh", "MESH_FORMATS"]
 
@@ -89,7 +89,7 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
     -------
     Mesh
         Vertices ordered by segment, then S, then t. Where the surface is
-        undefined (a part absent, :class:`~switchsurf.parts.PartsSurface`)
+        undefined (a part absent, :class:`~switchsurf.surfaces.PartsSurface`)
         the samples are left out, with every quad that uses them.
     """
     if int(n_t) < 2 or (S is None and int(n_S) < 2):

@@ -49,7 +49,7 @@ import numbers
 import numpy as np
 
 from .errors import DomainError, ProfileError, SegmentationError
-from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, ROMAN, Segmentation,
+from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, Segmentation, segment_name,
                        segment_profile)
 from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
@@ -59,51 +59,6 @@ __all__ = ["ProfileSection", "CURVES", "gcv_lam"]
 CURVES = ("left", "right")
 
 
-class NodeHeights(np.ndarray):
-    """Node heights z (m), shape (n,): a read-only ndarray that is also the function z(y).
-
-    ``sec.z[i]``, ``np.asarray(sec.z)`` and arithmetic give plain arrays of
-    the nodes; ``sec.z(y, nu)`` evaluates the spline (see
-    :meth:`ProfileSection.evaluate`).
-    """
-
-    def __new__(cls, values, evaluate):
-        obj = np.array(values, dtype=float).view(cls)
-        obj._evaluate = evaluate
-        obj.flags.writeable = False
-        return obj
-
-    def __array_finalize__(self, obj):
-        self._evaluate = getattr(obj, "_evaluate", None)
-
-    def __call__(self, y, nu=0, **options):
-        return self._evaluate(y, nu, **options)
-
-    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
-        inputs = tuple(np.asarray(v) if isinstance(v, NodeHeights) else v for v in inputs)
-        if "out" in kwargs:
-            kwargs["out"] = tuple(np.asarray(v) if isinstance(v, NodeHeights) else v for v in kwargs["out"])
-        return getattr(ufunc, method)(*inputs, **kwargs)
-
-    def __array_function__(self, func, types, args, kwargs):
-        plain = lambda v: np.asarray(v) if isinstance(v, NodeHeights) else v  # noqa: E731
-        args = tuple(plain(v) for v in args)
-        kwargs = {k: plain(v) for k, v in kwargs.items()}
-        return func(*args, **kwargs)
-
-    def __getitem__(self, key):
-        return np.asarray(self)[key]
-
-    def __iter__(self):
-        return iter(np.asarray(self))
-
-    def __repr__(self):
-        return "NodeHeights(" + np.array2string(np.asarray(self), separator=", ") + ")"
-
-    def __reduce__(self):
-        return (np.array, (np.asarray(self),))
-
-
 def _readonly(a):
     a = np.array(a, dtype=float)
     a.flags.writeable = False
@@ -111,7 +66,10 @@ def _readonly(a):
 
 
 class ProfileSection:
-    """A cross-section z(y) at track position S, with its segments.
+    """A cross-section z(y) at track position S, with its segments: a callable spline.
+
+    ``sec(y, nu=0)`` evaluates z(y) or a derivative (:meth:`evaluate`);
+    ``sec.y`` and ``sec.z`` are the nodes, plain read-only arrays.
 
     Parameters
     ----------
@@ -149,10 +107,8 @@ class ProfileSection:
     S : float
     y : ndarray, shape (n,)
         Read-only node abscissae (m).
-    z : NodeHeights, shape (n,)
-        Read-only node heights (m), an ndarray that is also callable:
-        ``sec.z(y, nu=0)`` evaluates the spline or its derivatives
-        (:meth:`evaluate`).
+    z : ndarray, shape (n,)
+        Read-only node heights (m).
     spline, curve, lam, label, source
     pp : scipy.interpolate.PPoly
         z(y); ``pp(y, nu)`` evaluates derivatives, extrapolating.
@@ -242,7 +198,7 @@ class ProfileSection:
         self.min_width = float(min_width)
         self.curvature_threshold = float(curvature_threshold)
         self.y = _readonly(y)
-        self.z = NodeHeights(z, self.evaluate)
+        self.z = _readonly(z)
         error = lambda *a, **k: ProfileError(*a, **where, **k)  # noqa: E731
         if spline == "smoothing" and lam is None:
             lam = gcv_lam(y, z)
@@ -295,8 +251,12 @@ class ProfileSection:
 
     # -- evaluation --------------------------------------------------------------
 
+    def __call__(self, y, nu=0, *, extrapolate=False):
+        """z(y) or its nu-th derivative (m, 1/m, ...): :meth:`evaluate`."""
+        return self.evaluate(y, nu, extrapolate=extrapolate)
+
     def evaluate(self, y, nu=0, *, extrapolate=False):
-        """Height z (m), or its nu-th derivative, at lateral position y; also ``sec.z(y, nu)``.
+        """Height z (m), or its nu-th derivative, at lateral position y; ``sec(y, nu)`` for short.
 
         Parameters
         ----------
@@ -395,7 +355,7 @@ class ProfileSection:
     def segment_name(self, j):
         """Display name of segment j: "I", "II", "III", ..."""
         self._interval(j)
-        return ROMAN[j] if j < len(ROMAN) else str(j + 1)
+        return segment_name(j)
 
     def __repr__(self):
         name = f" {self.label}" if self.label is not None else ""

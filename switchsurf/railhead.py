@@ -1,4 +1,4 @@
-"""Real rail heads from their published arcs (DESIGN §3).
+"""Real rail heads from their published arcs (EN 13674-1).
 
 A Vignole rail head of the E family (EN 13674-1) is a chain of circular arcs
 tangent to one another, symmetric about the rail's vertical axis. With the

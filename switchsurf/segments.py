@@ -73,6 +73,7 @@ __all__ = [
     "segment_profile",
     "check_segment_counts",
     "ROMAN",
+    "segment_name",
 ]
 
 DEFAULT_MIN_WIDTH = 1.0e-3
@@ -80,6 +81,12 @@ DEFAULT_CURVATURE_THRESHOLD = 0.5
 
 #: Display names of segments 0, 1, 2, ... (the thesis's I, II, III).
 ROMAN = ("I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X")
+
+
+def segment_name(j):
+    """Roman numeral of segment ``j`` (0 -> "I"), as the thesis labels them; beyond X the number."""
+    j = int(j)
+    return ROMAN[j] if 0 <= j < len(ROMAN) else str(j + 1)
 
 _SAMPLES = 5  # curvature samples per spline interval (for run peaks)
 

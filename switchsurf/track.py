@@ -166,14 +166,39 @@ class TrackCurve:
         if check:
             report = self.diagnostics()
             if not report.ok:
-                label = f"{name} curve" if name else "track curve"
-                warnings.warn(f"{label}: " + "; ".join(report.failures()), ConsistencyWarning, stacklevel=2)
+                warnings.warn(f"{self.label}: " + "; ".join(report.failures()), ConsistencyWarning, stacklevel=2)
+
+    @classmethod
+    def straight(cls, S_range, *, name=None):
+        """A straight, level curve along the global X axis: R(S) = (S, 0, 0), A(S) = I.
+
+        The reference line of a surface given without a track (parts mode
+        with ``curve=None``): track coordinates are then global ones.
+
+        Parameters
+        ----------
+        S_range : (float, float)
+            First and last S (m), first < last.
+        name : {"center", "left", "right"}, optional
+        """
+        lo, hi = (float(v) for v in S_range)
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            raise TrackError(f"S_range {S_range!r} must be two finite numbers, the first below the second",
+                             fix="give (S_first, S_last) in metres")
+        S = np.array([lo, hi])
+        zero = np.zeros(2)
+        return cls(S, S, zero, zero, zero, zero, zero, CH=zero, spline="linear", name=name, check=False)
 
     # ----------------------------------------------------------------- queries
     @property
     def S_range(self):
         """(S_first, S_last) of the nodes (m)."""
         return float(self.S[0]), float(self.S[-1])
+
+    @property
+    def label(self):
+        """How messages name this curve: "right curve", or "track curve" when it has no name."""
+        return f"{self.name} curve" if self.name else "track curve"
 
     @property
     def length(self):
@@ -186,8 +211,7 @@ class TrackCurve:
         outside = ~((S >= lo - S_SLACK) & (S <= hi + S_SLACK))
         if np.any(outside):
             bad = S[outside].flat[0] if S.ndim else float(S)
-            label = f"{self.name} curve" if self.name else "track curve"
-            raise DomainError(f"S = {bad:.6g} m is outside the {label}, which covers "
+            raise DomainError(f"S = {bad:.6g} m is outside the {self.label}, which covers "
                               f"[{lo:.6g}, {hi:.6g}] m", S=float(bad),
                               fix="query within the curve's S_range, or extend the track data")
         return S

@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from switchsurf.errors import DataFormatError, SwitchSurfWarning
-from switchsurf.io import contact
+from switchsurf.io import miniprof, plain, profile_files, simpack, slcs
 
 from contact_data import SETS, contact_dir
 
@@ -38,7 +38,7 @@ def raw_points(path):
 @pytest.mark.parametrize("name", sorted(SETS))
 def test_every_shared_slices_file_reads(name):
     d = contact_dir()
-    sf = contact.read_slcs(d / name)
+    sf = slcs.read_slcs(d / name)
     nslc, nfeat = SETS[name]
     assert sf.n_slices == nslc and sf.n_features == nfeat
     assert sf.style == "U" and sf.u_intpol == 1
@@ -49,7 +49,7 @@ def test_every_shared_slices_file_reads(name):
 
 def test_slices_positions_scale_and_features():
     d = contact_dir()
-    sf = contact.read_slcs(d / "uk_interrupt_v1.slcs")
+    sf = slcs.read_slcs(d / "uk_interrupt_v1.slcs")
     assert sf.u_scale == 1000.0 and sf.u_offset == 0.0
     assert sf.u[0] == pytest.approx(-85.20) and sf.u[-1] == pytest.approx(178.81)
     assert sf.files[0] == "uk_crossing/Crossing_41.txt"
@@ -61,10 +61,10 @@ def test_slices_positions_scale_and_features():
 @pytest.mark.parametrize("name", sorted(SETS))
 def test_slices_file_round_trip(name, tmp_path):
     d = contact_dir()
-    a = contact.read_slcs(d / name)
+    a = slcs.read_slcs(d / name)
     out = tmp_path / name
-    contact.write_slcs(out, a)
-    b = contact.read_slcs(out)
+    slcs.write_slcs(out, a)
+    b = slcs.read_slcs(out)
     for attr in ("u", "u_slc", "features"):
         np.testing.assert_array_equal(getattr(a, attr), getattr(b, attr))
     assert (a.files, a.u_offset, a.u_scale, a.u_intpol, a.kinks, a.accels, a.style) == \
@@ -76,13 +76,13 @@ def test_older_S_keywords_read_and_round_trip(tmp_path):
     text = (d / "wing_rail.slcs").read_text().replace("U_", "S_")
     p = tmp_path / "old.slcs"
     p.write_text(text)
-    a = contact.read_slcs(p)
+    a = slcs.read_slcs(p)
     assert a.style == "S"
-    np.testing.assert_array_equal(a.u, contact.read_slcs(d / "wing_rail.slcs").u)
-    contact.write_slcs(tmp_path / "old2.slcs", a)
+    np.testing.assert_array_equal(a.u, slcs.read_slcs(d / "wing_rail.slcs").u)
+    slcs.write_slcs(tmp_path / "old2.slcs", a)
     written = (tmp_path / "old2.slcs").read_text()
     assert "S_OFFSET" in written and "U_OFFSET" not in written
-    assert contact.read_slcs(tmp_path / "old2.slcs").style == "S"
+    assert slcs.read_slcs(tmp_path / "old2.slcs").style == "S"
 
 
 def test_kinks_and_accelerations_records(tmp_path):
@@ -100,10 +100,10 @@ def test_kinks_and_accelerations_records(tmp_path):
 """
     p = tmp_path / "k.slcs"
     p.write_text(text)
-    sf = contact.read_slcs(p)
+    sf = slcs.read_slcs(p)
     assert sf.kinks == (2,) and sf.accels == (1,)
-    contact.write_slcs(tmp_path / "k2.slcs", sf)
-    sf2 = contact.read_slcs(tmp_path / "k2.slcs")
+    slcs.write_slcs(tmp_path / "k2.slcs", sf)
+    sf2 = slcs.read_slcs(tmp_path / "k2.slcs")
     assert sf2.kinks == (2,) and sf2.accels == (1,)
 
 
@@ -140,7 +140,7 @@ def _write(tmp_path, **kw):
 def test_bad_slices_files_name_the_line(tmp_path, kw, words, line):
     p = _write(tmp_path, **kw)
     with pytest.raises(DataFormatError, match=words) as exc:
-        contact.read_slcs(p)
+        slcs.read_slcs(p)
     assert exc.value.file == str(p)
     if line is not None:
         assert exc.value.line == line
@@ -150,20 +150,20 @@ def test_feature_record_at_wrong_position(tmp_path):
     p = tmp_path / "w.slcs"
     p.write_text(BASE.format(nslc=3, intpol=1, u2="10.0", f3="0 10 999").replace(" 20.0  0 10", " 25.0  0 10"))
     with pytest.raises(DataFormatError, match="feature record at u = 25") as exc:
-        contact.read_slcs(p)
+        slcs.read_slcs(p)
     assert exc.value.line == 11 and exc.value.section == 2
 
 
 def test_missing_slices_file():
     with pytest.raises(DataFormatError, match="not found"):
-        contact.read_slcs("no/such/file.slcs")
+        slcs.read_slcs("no/such/file.slcs")
 
 
 def test_extra_record_after_the_end(tmp_path):
     p = _write(tmp_path)
     p.write_text(p.read_text() + " 30.0  0 10 999\n")
     with pytest.raises(DataFormatError, match="unexpected record") as exc:
-        contact.read_slcs(p)
+        slcs.read_slcs(p)
     assert exc.value.line == 12
 
 
@@ -171,7 +171,7 @@ def test_extra_record_after_the_end(tmp_path):
 
 def test_uic60_prr_points_and_header():
     d = contact_dir()
-    p = contact.read_prr(d / "MBench_UIC60_v3.prr")
+    p = simpack.read_prr(d / "MBench_UIC60_v3.prr")
     raw = raw_points(d / "MBench_UIC60_v3.prr")
     assert p.n_points == 495 == raw.shape[0]
     np.testing.assert_array_equal(np.stack([p.y, p.z], 1), raw)   # units.len.f = 1000: mm as written
@@ -181,7 +181,7 @@ def test_uic60_prr_points_and_header():
 
 def test_s1002_prw_applies_mirror_and_inversion():
     d = contact_dir()
-    w = contact.read_prr(d / "MBench_S1002_v3.prw")
+    w = simpack.read_prr(d / "MBench_S1002_v3.prw")
     raw = raw_points(d / "MBench_S1002_v3.prw")      # the commented first point is skipped
     assert w.header["mirror.y"] == 1.0 and w.header["inversion"] == 1.0
     np.testing.assert_array_equal(w.y, -raw[::-1, 0])
@@ -214,7 +214,7 @@ spline.begin
  point.end
 spline.end
 """)
-    got = contact.read_prr(p)
+    got = simpack.read_prr(p)
     y, z = pts[:, 0] + 1.0, pts[:, 1] - 0.5
     a = math.pi / 2
     y, z = y * math.cos(a) - z * math.sin(a), y * math.sin(a) + z * math.cos(a)
@@ -231,10 +231,10 @@ spline.end
 def test_prr_round_trip_of_the_shared_profiles(tmp_path):
     d = contact_dir()
     for name in ("MBench_UIC60_v3.prr", "site_b_hr.prr", "cross_nose/nose_7.prr", "MBench_S1002_v3.prw"):
-        a = contact.read_prr(d / name)
+        a = simpack.read_prr(d / name)
         out = tmp_path / name.replace("/", "_")
-        contact.write_prr(out, a.y, a.z, comment=a.header.get("comment", ""))
-        b = contact.read_prr(out)
+        simpack.write_prr(out, a.y, a.z, comment=a.header.get("comment", ""))
+        b = simpack.read_prr(out)
         np.testing.assert_array_equal(a.y, b.y)
         np.testing.assert_array_equal(a.z, b.z)
         assert b.header["header.type"] == (1.0 if name.endswith(".prw") else 0.0)
@@ -248,8 +248,8 @@ finite = st.floats(min_value=-1e4, max_value=1e4, allow_nan=False, allow_subnorm
 def test_prr_writer_round_trips_exactly(tmp_path_factory, pts):
     p = tmp_path_factory.mktemp("prr") / "x.prr"
     y, z = np.array(pts).T
-    contact.write_prr(p, y, z, comment="it's a test")
-    got = contact.read_prr(p)
+    simpack.write_prr(p, y, z, comment="it's a test")
+    got = simpack.read_prr(p)
     np.testing.assert_array_equal(got.y, y)
     np.testing.assert_array_equal(got.z, z)
 
@@ -271,7 +271,7 @@ def test_bad_prr(tmp_path, text, words):
     p = tmp_path / "bad.prr"
     p.write_text(text)
     with pytest.raises(DataFormatError, match=words) as exc:
-        contact.read_prr(p)
+        simpack.read_prr(p)
     assert exc.value.file == str(p)
 
 
@@ -279,28 +279,28 @@ def test_bad_prr(tmp_path, text, words):
 
 def test_ban_is_the_mirror_of_the_prr():
     d = contact_dir()
-    b = contact.read_ban(d / "MBench_UIC60_v3.ban")
-    p = contact.read_prr(d / "MBench_UIC60_v3.prr")
+    b = miniprof.read_ban(d / "MBench_UIC60_v3.ban")
+    p = simpack.read_prr(d / "MBench_UIC60_v3.prr")
     assert b.n_points == 495 and b.header["XYPoints"] == "495"
     assert b.flags.sum() == 19                       # the lines starting with "
     np.testing.assert_array_equal(-b.y, p.y)
     np.testing.assert_array_equal(b.z, p.z)
-    np.testing.assert_array_equal(contact.read_ban(d / "MBench_UIC60_v3.ban", mirror_y=True).y, p.y)
+    np.testing.assert_array_equal(miniprof.read_ban(d / "MBench_UIC60_v3.ban", mirror_y=True).y, p.y)
 
 
 def test_ban_offsets_columns_and_counts(tmp_path):
     p = tmp_path / "a.ban"
     p.write_text("XYPoints=3\nXOffset=1.5\nYOffset=-2\nColumnDef=Y,X\n\n1 10\n\"2 20\n3 30\n")
-    b = contact.read_ban(p)
+    b = miniprof.read_ban(p)
     np.testing.assert_array_equal(b.y, [11.5, 21.5, 31.5])
     np.testing.assert_array_equal(b.z, [-1.0, 0.0, 1.0])
     np.testing.assert_array_equal(b.flags, [False, True, False])
     p.write_text("XYPoints=4\n\n1 10\n2 20\n")
     with pytest.raises(DataFormatError, match="XYPoints = 4 but 2 points"):
-        contact.read_ban(p)
+        miniprof.read_ban(p)
     p.write_text("XYPoints=2\n\n1 10\nGauge=1435\n")
     with pytest.raises(DataFormatError, match="after the data began") as exc:
-        contact.read_ban(p)
+        miniprof.read_ban(p)
     assert exc.value.line == 4
 
 
@@ -311,31 +311,31 @@ def test_txt_in_metres_is_detected_and_reported():
     f = d / "uk_crossing" / "Crossing_41.txt"
     raw = np.loadtxt(f)
     with pytest.warns(SwitchSurfWarning, match="read as metres"):
-        t = contact.read_txt(f)
+        t = plain.read_txt(f)
     np.testing.assert_array_equal(t.y, raw[:, 0] * 1000)
     assert t.scale == 1000.0
-    t2 = contact.read_txt(f, scale=1.0)              # an explicit scale overrides, silently
+    t2 = plain.read_txt(f, scale=1.0)              # an explicit scale overrides, silently
     np.testing.assert_array_equal(t2.y, raw[:, 0])
 
 
 def test_txt_in_mm_and_bad_lines(tmp_path):
     p = tmp_path / "p.txt"
     p.write_text("% y z\n-30 10\n0 0\n30 10\n")
-    t = contact.read_txt(p)
+    t = plain.read_txt(p)
     assert t.scale == 1.0 and t.lines.tolist() == [2, 3, 4]
     with pytest.raises(DataFormatError, match="scale"):
-        contact.read_txt(p, scale=-1)
+        plain.read_txt(p, scale=-1)
     p.write_text("1 2\nthree 4\n")
     with pytest.raises(DataFormatError, match="two numbers") as exc:
-        contact.read_txt(p)
+        plain.read_txt(p)
     assert exc.value.line == 2
 
 
 def test_read_profile_dispatches_by_extension(tmp_path):
     d = contact_dir()
-    assert contact.read_profile(d / "MBench_UIC60_v3.ban").flags is not None
-    assert contact.read_profile(d / "MBench_UIC60_v3.prr").header
+    assert profile_files.read_profile(d / "MBench_UIC60_v3.ban").flags is not None
+    assert profile_files.read_profile(d / "MBench_UIC60_v3.prr").header
     with pytest.raises(DataFormatError, match="not found"):
-        contact.read_profile(tmp_path / "none.prr")
+        profile_files.read_profile(tmp_path / "none.prr")
     shutil.copy(d / "cross_nose" / "nose_1.prr", tmp_path / "n.PRR")
-    assert contact.read_profile(tmp_path / "n.PRR").n_points > 0
+    assert profile_files.read_profile(tmp_path / "n.PRR").n_points > 0

@@ -76,11 +76,11 @@ def test_blade_rises_and_widens_while_the_stock_rail_stays(sections):
     for s in sections:
         a, b = s.segment_ends(0)
         yy = np.linspace(b, a, 4001)
-        crown.append(np.max(s.z(yy)))
+        crown.append(np.max(s(yy)))
         width_I.append(a - b)
         a, b = s.segment_ends(2)
         yy = np.linspace(b, a, 20001)
-        zz = s.z(yy)
+        zz = s(yy)
         stock_top.append((yy[np.argmax(zz)], np.max(zz)))
     crown = np.array(crown)
     assert np.all(np.diff(crown) >= -1e-6)
@@ -128,7 +128,7 @@ def test_plot_sections_colours_segments_and_marks_breakpoints(sections):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from switchsurf.plotting import SEGMENT_COLOURS, plot_sections
+    from switchsurf.course.plotting import SEGMENT_COLOURS, plot_sections
 
     fig = plot_sections(sections, offset=-0.01, nodes=True)
     ax = fig.axes[0]

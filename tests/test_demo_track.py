@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
-from switchsurf.demo import load_track, track_path, track_summary
+from switchsurf.course.demo import load_track, track_path, track_summary
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 

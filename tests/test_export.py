@@ -5,7 +5,7 @@ import pytest
 
 from switchsurf.errors import SwitchSurfError
 from switchsurf.export import surface_mesh, write_csv, write_mesh, write_obj, write_vtk
-from switchsurf.surface import SwitchSurface
+from switchsurf.surfaces import SwitchSurface
 from test_surface_cases import arc_curve, varying_sections
 
 

@@ -12,9 +12,9 @@ import pytest
 
 from switchsurf import SwitchSurface, demo
 from switchsurf.errors import ProfileError, SegmentationError
-from switchsurf.parts import PartsSurface
+from switchsurf.surfaces.parts import PartsSurface
 from switchsurf.profile import ProfileSection
-from switchsurf.slices import SliceSet
+from switchsurf.surfaces.parts import SliceSet
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,7 @@ def test_slices_of_the_demo_keep_side_nodes_and_breakpoints(demo_modes):
     for k, sec in enumerate(sections):
         pts = sl.profiles[k]
         assert np.all(np.diff(pts[:, 0]) < 0)                    # track-centre side (+y) first
-        np.testing.assert_allclose(sec.z(pts[:, 0]), pts[:, 1], rtol=0, atol=1e-15)   # on z_k(y)
+        np.testing.assert_allclose(sec(pts[:, 0]), pts[:, 1], rtol=0, atol=1e-15)   # on z_k(y)
         nodes = np.isin(sec.y, pts[:, 0])
         assert nodes.sum() >= sec.y.size - 2                     # at most the two interior breakpoints replace nodes
         s = sl.arc_length(k)
@@ -74,7 +74,7 @@ def test_both_modes_reproduce_the_sections(demo_modes):
         worst_thesis = max(worst_thesis, np.max(np.abs(thesis.height(sec.S, sec.y) - z)))
         worst_parts = max(worst_parts, np.max(np.abs(surf.height(sec.S, sec.y) - z)))
         yy = np.linspace(sec.y[0], sec.y[-1], 4001)
-        worst_between = max(worst_between, np.max(np.abs(surf.height(sec.S, yy) - sec.z(yy))))
+        worst_between = max(worst_between, np.max(np.abs(surf.height(sec.S, yy) - sec(yy))))
     assert worst_thesis < 1e-11          # measured 1e-12: exact
     assert worst_parts < 6e-6            # measured 4.05 µm (resampling at 0.5 mm)
     assert worst_between < 40e-6         # measured 28 µm, at the nearly vertical gauge-face end

@@ -10,7 +10,7 @@ shell channel while it is waiting on the same socket for the cell's
 asyncio socket; when the reply has just arrived, that send consumes the
 socket's edge-triggered wake-up and the asyncio poll never returns
 (nbclient issue 312). It struck one execution of notebook 05 in three here.
-:class:`switchsurf.widgets.Interactive` fills its output area in the kernel
+:class:`switchsurf.course.widgets.Interactive` fills its output area in the kernel
 instead, so the executor never sends anything but execute requests.
 
 Each notebook runs in a fresh kernel with the inline backend a student's
@@ -109,7 +109,7 @@ def test_interactive_fills_its_output_area_with_text_figure_and_traceback():
     cells = [
         "%matplotlib inline\n"
         "import matplotlib.pyplot as plt\n"
-        "from switchsurf import widgets\n"
+        "from switchsurf.course import widgets\n"
         "def show(a=1.0):\n"
         "    print(f'amplitude: {a:.2f}')\n"
         "    if a > 2:\n"

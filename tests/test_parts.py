@@ -1,7 +1,7 @@
 """Parts mode (switchsurf.parts) against independent truth.
 
 - A held-out, literal and slow implementation of CONTACT's published scheme
-  (issue 6 appendix), written here with scipy's make_interp_spline, BSpline
+  (the CONTACT user guide's description), written here with scipy's make_interp_spline, BSpline
   design matrices and PPoly.solve — none of the fast path's algorithms
   (banded fourth-difference system, Hermite power form, sub-sampled Newton).
 - The raw slices: at each slice position the surface reproduces them.
@@ -20,8 +20,11 @@ from scipy import interpolate
 
 import switchsurf as ss
 from switchsurf.errors import DomainError, SurfaceError, SwitchSurfWarning
-from switchsurf.parts import PartsSurface, from_slices, sparse_intervals
-from switchsurf.slices import SliceSet, read_slices
+from switchsurf.io.slcs import surface_from_slices as from_slices
+from switchsurf.surfaces.parts import PartsSurface
+from switchsurf.surfaces.parts.build import sparse_intervals
+from switchsurf.io.slcs import read_slices
+from switchsurf.surfaces.parts import SliceSet
 
 from contact_data import SETS, contact_dir, scale_for
 
@@ -116,7 +119,7 @@ def _reference(name):
 
 def _queries(surf, n, rng):
     pts = surf.resampled[np.isfinite(surf.resampled[..., 0])]
-    S = rng.uniform(*surf.S_range, n)
+    S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], n)   # between the slices
     y = rng.uniform(pts[:, 0].min(), pts[:, 0].max(), n)
     return S, y
 
@@ -146,7 +149,7 @@ def test_points_agree_with_the_literal_published_scheme(name):
     surf = PartsSurface(sl, longitudinal="not-a-knot")
     ref = _reference(name)
     rng = np.random.default_rng(1)
-    for S in rng.uniform(*surf.S_range, 5):
+    for S in rng.uniform(surf.S_sections[0], surf.S_sections[-1], 5):
         b, ok = ref.curve_at(S)
         v = rng.uniform(0, surf.n_points - 1, 40)
         fast = surf.local_point_v(v, np.full_like(v, S))
@@ -162,7 +165,7 @@ def test_resampling_matches_the_reference(name):
     surf = PartsSurface(sl, longitudinal="not-a-knot")
     ref = _reference(name)
     for k, (j0, j1, vals) in enumerate(ref.points):
-        assert (surf._j0[k], surf._j1[k]) == (j0, j1)
+        assert (surf.patch.resampling.j0[k], surf.patch.resampling.j1[k]) == (j0, j1)
         np.testing.assert_allclose(surf.resampled[k, j0:j1 + 1], vals, rtol=0, atol=1e-12)
 
 
@@ -199,7 +202,7 @@ def _brute_distance(pts, poly):
 
 
 def test_slice_deviation_measures_the_distance_to_every_segment():
-    from switchsurf.parts import _point_polyline_distance
+    from switchsurf.surfaces.parts.surface import _point_polyline_distance
 
     rng = np.random.default_rng(4)
     walk = np.cumsum(rng.normal(size=(300, 2)), axis=0)           # crossing, uneven polyline
@@ -207,7 +210,7 @@ def test_slice_deviation_measures_the_distance_to_every_segment():
     np.testing.assert_array_equal(_point_polyline_distance(pts, walk), _brute_distance(pts, walk))
     surf = from_slices(_read("cross_nose.slcs"))
     k = 4
-    v = np.linspace(surf._j0[k], surf._j1[k], (surf._j1[k] - surf._j0[k]) * 8 + 1)
+    v = np.linspace(surf.patch.resampling.j0[k], surf.patch.resampling.j1[k], (surf.patch.resampling.j1[k] - surf.patch.resampling.j0[k]) * 8 + 1)
     curve = surf.local_point_v(v, np.full(v.shape, surf.slices.S[k]))
     raw = surf.slices.profiles[k]
     assert surf.slice_deviation(k) == np.max(_brute_distance(raw, curve))
@@ -317,7 +320,7 @@ def test_adaptive_scheme_is_local():
     # column is the published not-a-knot spline of its dense run alone
     rng = np.random.default_rng(3)
     for lo, hi, beside in ((0, 5, 4), (6, 12, 6)):            # nodes lo..hi; interval `beside` touches it
-        cols = interpolate.CubicSpline(S[lo:hi + 1], surf._C[lo:hi + 1], bc_type="not-a-knot")
+        cols = interpolate.CubicSpline(S[lo:hi + 1], surf.patch.lateral[lo:hi + 1], bc_type="not-a-knot")
         for i in range(lo, hi):
             if i == beside:
                 continue
@@ -369,7 +372,9 @@ def nose():
 
 
 def test_public_face_shapes_and_broadcasting(nose):
-    assert nose.n_segments == 4 and nose.S_range == pytest.approx((-0.1, 0.1))
+    assert nose.n_segments == 4 and (nose.S_sections[0], nose.S_sections[-1]) == pytest.approx((-0.1, 0.1))
+    # ends="sweep": S_range covers the blend zones (one slice spacing, 10 mm) and the reference line beyond
+    assert nose.S_range == pytest.approx((-0.1 - 0.01 - 1.0, 0.1 + 0.01 + 1.0))
     t = np.linspace(0, 1, 5)
     S = np.array([-0.05, 0.0, 0.05])[:, None]
     assert nose.local_point(2, t, S).shape == (3, 5, 2)

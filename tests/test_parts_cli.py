@@ -6,11 +6,12 @@ import numpy as np
 
 from switchsurf import demo
 from switchsurf.cli import main
-from switchsurf.demo import track_path
+from switchsurf.course.demo import track_path
 from switchsurf.errors import SwitchSurfWarning
 from switchsurf.io.track import read_track
-from switchsurf.parts import from_slices
-from switchsurf.slices import SliceSet
+from switchsurf.io.slcs import surface_from_slices as from_slices
+from switchsurf.io.slcs import write_slices
+from switchsurf.surfaces.parts import SliceSet
 
 from contact_data import SHIPPED
 
@@ -38,7 +39,7 @@ def test_build_slices_writes_the_parts_surface_without_absent_parts(tmp_path, ca
 def test_build_slices_on_a_track_curve(tmp_path, capsys):
     # the demo switch written as a slices file, placed back on the demo track's right curve
     track = read_track(track_path())
-    SliceSet.from_sections(demo.load()[1]).write(tmp_path / "demo.slcs")
+    write_slices(tmp_path / "demo.slcs", SliceSet.from_sections(demo.load()[1]))
     out = tmp_path / "demo.obj"
     assert main(["build-slices", str(tmp_path / "demo.slcs"), "--track", str(track_path()), "--curve", "right",
                  "--out", str(out), "--n-t", "4", "--n-S", "9"]) == 0

@@ -14,10 +14,11 @@ import pytest
 
 from switchsurf.errors import DomainError, SwitchSurfWarning
 from switchsurf.export import surface_mesh, write_mesh
-from switchsurf.parts import PartsSurface, from_slices
+from switchsurf.io.slcs import surface_from_slices as from_slices
+from switchsurf.surfaces.parts import PartsSurface
 from switchsurf.profile import ProfileSection
-from switchsurf.slices import SliceSet
-from switchsurf.surface import SwitchSurface
+from switchsurf.surfaces.parts import SliceSet
+from switchsurf.surfaces import SwitchSurface
 from switchsurf.track import TrackCurve
 
 from contact_data import contact_dir
@@ -205,13 +206,16 @@ def test_mesh_of_a_fully_present_parts_surface_is_the_whole_grid(wing):
 
 # ------------------------------------------------------------- section view, plots
 def test_slices_seen_as_sections(uk):
-    assert uk.n_sections == len(uk.sections) == uk.slices.n_slices
+    from switchsurf.course.plotting import sections_of
+
+    sections = sections_of(uk)
+    assert uk.n_sections == len(sections) == uk.slices.n_slices
     for k in (0, 10, uk.n_sections - 1):
-        sec = uk.sections[k]
+        sec = sections[k]
         assert sec.S == uk.slices.S[k] and sec.curve == "right" and sec.n_segments == uk.n_segments
         np.testing.assert_array_equal(np.asarray(sec.z), uk.slices.profiles[k][:, 1])
         y = uk.resampled[k, np.isfinite(uk.resampled[k, :, 0])]
-        np.testing.assert_allclose(sec.z(y[5:-5:7, 0]), y[5:-5:7, 1], rtol=0, atol=1e-9)  # z(y) = height at S_k
+        np.testing.assert_allclose(sec(y[5:-5:7, 0]), y[5:-5:7, 1], rtol=0, atol=1e-9)  # z(y) = height at S_k
         for j in range(uk.n_segments):
             a, b = sec.segment_ends(j)
             assert uk.slices.present[k, j] == (np.isfinite(a) and np.isfinite(b))
@@ -224,9 +228,9 @@ def test_thesis_plots_draw_a_parts_surface(uk):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from switchsurf import plotting
+    from switchsurf.course import plotting
 
     for fig in (plotting.plot_surface(uk, n_t=5, n_S=15), plotting.plot_skinning(uk, samples=20),
-                plotting.plot_creases(uk), plotting.plot_sections(uk.sections[::5])):
+                plotting.plot_creases(uk), plotting.plot_sections(plotting.sections_of(uk)[::5])):
         assert fig.axes
         plt.close(fig)

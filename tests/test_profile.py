@@ -18,11 +18,11 @@ def test_every_kind_constructs_and_interpolates(kind):
     sec = ProfileSection(3.0, Y, Z, kind)
     assert sec.spline == kind
     if kind != "smoothing":
-        assert np.max(np.abs(sec.z(Y) - Z)) < 1e-12
+        assert np.max(np.abs(sec(Y) - Z)) < 1e-12
     else:
         # Not through the nodes, but close to such smooth, noise-free data,
         # where cross-validation must choose a small lam.
-        assert np.max(np.abs(sec.z(Y) - Z)) < 1e-8
+        assert np.max(np.abs(sec(Y) - Z)) < 1e-8
 
 
 @pytest.mark.parametrize("kind, reference", [
@@ -41,7 +41,7 @@ def test_derivatives_match_scipy(kind, reference):
     ref = reference(y, z)
     q = np.linspace(y[0], y[-1], 333)
     for nu in range(4):
-        np.testing.assert_allclose(sec.z(q, nu), ref(q, nu), rtol=1e-10,
+        np.testing.assert_allclose(sec(q, nu), ref(q, nu), rtol=1e-10,
                                    atol=1e-10 * np.max(np.abs(ref(q, nu))))
 
 
@@ -50,8 +50,8 @@ def test_smoothing_matches_scipy_for_fixed_lam():
     sec = ProfileSection(0.0, Y, Z, "smoothing", lam=lam)
     ref = interpolate.make_smoothing_spline(Y, Z, lam=lam)
     q = np.linspace(Y[0], Y[-1], 301)
-    np.testing.assert_allclose(sec.z(q), ref(q), atol=1e-13)
-    np.testing.assert_allclose(sec.z(q, 2), ref(q, 2), rtol=1e-8, atol=1e-6)
+    np.testing.assert_allclose(sec(q), ref(q), atol=1e-13)
+    np.testing.assert_allclose(sec(q, 2), ref(q, 2), rtol=1e-8, atol=1e-6)
 
 
 def _gcv_direct(y, z, lam):
@@ -74,9 +74,9 @@ def test_smoothing_gcv_finds_the_minimum_and_does_not_depend_on_units():
     in_mm = ProfileSection(0.0, 1000 * y, 1000 * z, "smoothing")
     assert in_mm.lam == pytest.approx(lam * 1e9, rel=0.02)
     q = np.linspace(y[0], y[-1], 201)
-    np.testing.assert_allclose(sec.z(q), in_mm.z(1000 * q) / 1000, atol=1e-8)
+    np.testing.assert_allclose(sec(q), in_mm(1000 * q) / 1000, atol=1e-8)
     # It removes most of the 20 µm noise.
-    assert np.sqrt(np.mean((sec.z(y) - Z[::3]) ** 2)) < 12e-6
+    assert np.sqrt(np.mean((sec(y) - Z[::3]) ** 2)) < 12e-6
 
 
 def test_nodes_are_read_only_and_z_is_both_array_and_function():
@@ -84,7 +84,7 @@ def test_nodes_are_read_only_and_z_is_both_array_and_function():
     assert not sec.y.flags.writeable and not sec.z.flags.writeable
     assert type(sec.z * 1) is np.ndarray and type(sec.z[3:5]) is np.ndarray
     assert sec.z[10] == Z[10]
-    assert sec.z(Y[10]) == pytest.approx(Z[10], abs=1e-15)
+    assert sec(Y[10]) == pytest.approx(Z[10], abs=1e-15)
     np.testing.assert_array_equal(np.asarray(sec.z), Z)
     other = sec.with_spline("pchip")
     assert other.spline == "pchip" and sec.spline == "cubic"
@@ -133,20 +133,20 @@ def test_explicit_breakpoints_interior_or_full():
 def test_outside_the_range_is_refused_unless_extrapolating():
     sec = ProfileSection(2.5, Y, Z, label=7)
     with pytest.raises(DomainError) as info:
-        sec.z(0.05)
+        sec(0.05)
     assert "section 7" in str(info.value) and "S = 2.5 m" in str(info.value)
     assert "extrapolate=True" in str(info.value)
-    assert np.isfinite(sec.z(0.05, extrapolate=True))
+    assert np.isfinite(sec(0.05, extrapolate=True))
 
 
 def test_derivative_orders():
     sec = ProfileSection(0.0, Y, Z)
     with pytest.raises(ProfileError, match="nu = 4"):
-        sec.z(0.0, 4)
+        sec(0.0, 4)
     lin = ProfileSection(0.0, Y, Z, "linear")
-    assert lin.z(0.001, 1) == pytest.approx((Z[73] - Z[72]) / 0.5e-3)
+    assert lin(0.001, 1) == pytest.approx((Z[73] - Z[72]) / 0.5e-3)
     with pytest.raises(ProfileError, match="no second or third derivative"):
-        lin.z(0.0, 2)
+        lin(0.0, 2)
 
 
 # --- bad input: one test per case, each asserting the type and the helpful words ---

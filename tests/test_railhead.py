@@ -19,7 +19,7 @@ PRR = SHIPPED if SHIPPED.exists() else SHARED / "data" / "contact" / "MBench_UIC
 
 
 def test_60e1_arc_centres_follow_from_tangency_as_published():
-    # DESIGN §3 / EN 13674-1: centres (0, −300), (7.5005, −80.1279), (23.0160, −14.9491) mm.
+    # EN 13674-1: centres (0, −300), (7.5005, −80.1279), (23.0160, −14.9491) mm.
     arcs = head_arcs("60E1")
     published = [(0.0, -300.0), (7.5005, -80.1279), (23.0160, -14.9491)]
     for (centre, radius, _, _), want, r in zip(arcs, published, (300, 80, 13)):

@@ -9,7 +9,9 @@ import pytest
 
 import switchsurf as ss
 from switchsurf.errors import DataFormatError, ProfileError, SwitchSurfWarning
-from switchsurf.slices import SliceSet, clean_profile, read_slices
+from switchsurf.io.clean import clean_profile
+from switchsurf.io.slcs import read_slices, write_slices
+from switchsurf.surfaces.parts import SliceSet
 
 from contact_data import SETS, contact_dir, scale_for
 from test_contact_io import raw_points
@@ -145,7 +147,7 @@ def test_from_arrays_checks_positions():
 def test_write_and_read_back(tmp_path):
     d = contact_dir()
     sl = read_slices(d / "uk_interrupt_v2.slcs", profile_scale=1000.0)
-    sl.write(tmp_path / "copy.slcs")
+    write_slices(tmp_path / "copy.slcs", sl)
     back = read_slices(tmp_path / "copy.slcs")
     np.testing.assert_allclose(back.S, sl.S, rtol=0, atol=1e-15)
     np.testing.assert_allclose(back.features, sl.features, rtol=0, atol=1e-15)

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from switchsurf.profile import ProfileSection
 from switchsurf.splines import SPLINE_KINDS
-from switchsurf.surface import SwitchSurface
+from switchsurf.surfaces import SwitchSurface
 from test_surface_cases import BREAKS, arc_curve, crown, demo, straight_curve, varying_sections
 
 LONGITUDINAL = SPLINE_KINDS
@@ -88,8 +88,8 @@ def test_surface_passes_through_every_section(longitudinal):
             y = (1 - t) * y0 + t * y1
             p = s.local_point(j, t, sec.S)
             assert np.abs(p[:, 0] - y).max() < 1e-12
-            assert np.abs(p[:, 1] - sec.z(y)).max() < 1e-12
-            assert np.abs(s.point(j, t, sec.S) - s.curve.to_global(sec.S, y, sec.z(y))).max() < 1e-12
+            assert np.abs(p[:, 1] - sec(y)).max() < 1e-12
+            assert np.abs(s.point(j, t, sec.S) - s.curve.to_global(sec.S, y, sec(y))).max() < 1e-12
 
 
 @pytest.mark.parametrize("longitudinal", ["cubic", "cubic-natural", "linear", "pchip", "akima", "makima"])
@@ -113,7 +113,7 @@ def test_sections_varying_linearly_in_S_are_reproduced_between_sections(longitud
             yt = (1 - t) * y0 + t * y1
             p = s.local_point(j, t, S)
             assert np.abs(p[:, 0] - yt).max() < 1e-15
-            assert np.abs(p[:, 1] - truth.z(yt)).max() < 1e-12
+            assert np.abs(p[:, 1] - truth(yt)).max() < 1e-12
 
 
 def test_constant_profile_on_canted_circular_arc_is_the_closed_form_sweep():
@@ -131,9 +131,9 @@ def test_constant_profile_on_canted_circular_arc_is_the_closed_form_sweep():
         ends = np.array([ref.segment_ends(j) for j in range(3)])
         yt = (1 - t) * ends[seg, 0] + t * ends[seg, 1]
         R, A = exact(S)
-        local = np.stack([np.zeros(Q), yt, ref.z(yt)], axis=-1)
+        local = np.stack([np.zeros(Q), yt, ref(yt)], axis=-1)
         point = R + np.einsum("qij,qj->qi", A, local)
-        n_local = np.stack([np.zeros(Q), -ref.z(yt, 1), np.ones(Q)], axis=-1)
+        n_local = np.stack([np.zeros(Q), -ref(yt, 1), np.ones(Q)], axis=-1)
         n_local /= np.linalg.norm(n_local, axis=-1, keepdims=True)
         normal = np.einsum("qij,qj->qi", A, n_local)
         assert np.abs(s.point(seg, t, S) - point).max() < 1e-8
@@ -354,7 +354,7 @@ def test_property_passes_through_sections(k, seg, t, kind):
     sec = s.sections[k]
     y0, y1 = sec.segment_ends(seg)
     y = (1 - t) * y0 + t * y1
-    assert np.abs(s.point(seg, t, sec.S) - s.curve.to_global(sec.S, y, sec.z(y))).max() < 1e-12
+    assert np.abs(s.point(seg, t, sec.S) - s.curve.to_global(sec.S, y, sec(y))).max() < 1e-12
 
 
 _SURFACES = {k: make(k) for k in ("cubic", "pchip", "akima", "linear", "makima", "cubic-natural")}

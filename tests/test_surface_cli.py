@@ -3,7 +3,7 @@
 import numpy as np
 
 from switchsurf.cli import main
-from switchsurf.demo import track_path
+from switchsurf.course.demo import track_path
 
 PROFILES = track_path().with_name("demo_switch.csv")
 
@@ -34,7 +34,7 @@ def test_surface_demo_writes_figures_and_mesh(tmp_path):
 
     matplotlib.use("Agg")
     from switchsurf import demo
-    from switchsurf.demo_surface import surface_demo
+    from switchsurf.course.demo_figures import surface_demo
 
     track, sections = demo.load()
     out = surface_demo(tmp_path, track, sections, n_t=5, n_S=21)

@@ -5,7 +5,7 @@ import pytest
 
 from switchsurf.errors import DomainError, SegmentationError, SurfaceError, SwitchSurfError
 from switchsurf.profile import ProfileSection
-from switchsurf.surface import SwitchSurface
+from switchsurf.surfaces import SwitchSurface
 from test_surface_cases import BREAKS, arc_curve, crown, demo, straight_curve, varying_sections
 
 UNEVEN_S = (3.0, 5.5, 7.0, 10.0, 14.5, 16.0, 20.0, 26.0)
@@ -72,8 +72,8 @@ def test_beyond_the_blend_the_end_profiles_are_swept():
                        (last, 29.9), (last, last.S + surf.blend_length[1] + 1e-3)):
             y0, y1 = sec.segment_ends(j)
             y = (1 - t) * y0 + t * y1
-            assert np.abs(surf.local_point(j, t, S) - np.stack([y, sec.z(y)], -1)).max() < 1e-15
-            assert np.abs(surf.point(j, t, S) - surf.curve.to_global(S, y, sec.z(y))).max() < 1e-12
+            assert np.abs(surf.local_point(j, t, S) - np.stack([y, sec(y)], -1)).max() < 1e-15
+            assert np.abs(surf.point(j, t, S) - surf.curve.to_global(S, y, sec(y))).max() < 1e-12
             assert np.abs(surf.local_point(j, t, S, nu_S=1)).max() == 0.0
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import switchsurf as ss
-from switchsurf.demo import track_path
+from switchsurf.course.demo import track_path
 
 HEADER = "# switchsurf-track v1\n# units: S=m, CH=1/m, X=m, Y=m, Z=m, phi=rad, theta=rad, psi=rad\n"
 COLS = "curve,S,CH,X,Y,Z,phi,theta,psi\n"

@@ -11,8 +11,9 @@ import pytest
 pytest.importorskip("ipywidgets")
 
 import switchsurf as ss  # noqa: E402
-from switchsurf import widgets  # noqa: E402
-from switchsurf.demo import load_track  # noqa: E402
+from switchsurf.course import analysis, views, widgets  # noqa: E402
+from switchsurf.course.demo import load_track  # noqa: E402
+from test_analysis import brute_overshoot  # noqa: E402
 
 
 def test_rotation_widget_result_follows_sliders():
@@ -24,7 +25,7 @@ def test_rotation_widget_result_follows_sliders():
 
 
 def test_rotation_callback_prints_the_matrix(capsys):
-    widgets.show_rotation(0.0, 0.0, 0.0)
+    views.show_rotation(0.0, 0.0, 0.0)
     out = capsys.readouterr().out
     assert "A = Rz(ψ)·Ry(θ)·Rx(φ) =" in out and "1.0000" in out
 
@@ -84,17 +85,6 @@ def demo_switch():
     return demo.load()
 
 
-def _brute_overshoot(sec, k=200):
-    """Overshoot by dense sampling of every node interval (the slow reference)."""
-    worst = 0.0
-    zn = np.asarray(sec.z)
-    for i in range(sec.y.size - 1):
-        yy = np.linspace(sec.y[i], sec.y[i + 1], k)[1:-1]
-        zz = sec.z(yy)
-        worst = max(worst, zz.max() - max(zn[i], zn[i + 1]), min(zn[i], zn[i + 1]) - zz.min())
-    return worst
-
-
 def test_profile_widget_follows_section_and_kind(demo_switch):
     _, sections = demo_switch
     w = widgets.profile_widget(sections)
@@ -110,21 +100,12 @@ def test_profile_widget_follows_section_and_kind(demo_switch):
     assert res["overshoot"] <= 1e-15                 # PCHIP never overshoots
     assert res["node_residual"] <= 1e-15
     dense = np.linspace(sec.y[0], sec.y[-1], 1500)
-    assert res["max_from_cubic"] == pytest.approx(np.abs(pchip.z(dense) - sec.z(dense)).max())
+    assert res["max_from_cubic"] == pytest.approx(np.abs(pchip(dense) - sec(dense)).max())
     res = w.set(kind="cubic")
     assert res["max_from_cubic"] == 0.0
     # the interval sampling agrees with a dense brute-force search
-    assert res["overshoot"] == pytest.approx(_brute_overshoot(sec), rel=0.05)
+    assert res["overshoot"] == pytest.approx(brute_overshoot(sec), rel=0.05)
     assert res["overshoot"] > 0
-
-
-def test_profile_overshoot_of_a_known_ringing_spline():
-    # a step sampled at 0, 1, 2, 3, 4: the not-a-knot cubic rings, pchip does not
-    sec = ss.ProfileSection(0.0, [0, 1, 2, 3, 4, 5], [0, 0, 0, 1, 1, 1])
-    over, _ = widgets.profile_overshoot(sec, per_interval=400)
-    assert over == pytest.approx(_brute_overshoot(sec, 2000), rel=1e-3)
-    assert over > 0.01
-    assert widgets.profile_overshoot(sec.with_spline("pchip"))[0] <= 1e-15
 
 
 def test_segments_widget_noise_and_suppression(demo_switch):
@@ -181,15 +162,15 @@ def test_node_interpolation_widget_matches_the_surface(demo_surface, capsys):
             res = w.set(t=0.62, S=float(sec.S))
             y0, y1 = sec.segment_ends(segment)
             y = (1 - 0.62) * y0 + 0.62 * y1
-            np.testing.assert_allclose(res["point"], [y, sec.z(y)], rtol=0, atol=1e-13)
-            np.testing.assert_allclose(res["section_points"][k], [y, sec.z(y)], rtol=0, atol=1e-15)
+            np.testing.assert_allclose(res["point"], [y, sec(y)], rtol=0, atol=1e-13)
+            np.testing.assert_allclose(res["section_points"][k], [y, sec(y)], rtol=0, atol=1e-15)
 
 
 def test_node_interpolation_other_longitudinal_kinds(demo_switch):
     track, sections = demo_switch
     for kind in ("pchip", "linear"):
         surf = ss.SwitchSurface(track.right, sections, longitudinal=kind)
-        res = widgets.show_node_interpolation(surf, 2, 0.8, 19.0)
+        res = views.show_node_interpolation(surf, 2, 0.8, 19.0)
         np.testing.assert_allclose(res["point"], surf.local_point(2, 0.8, 19.0), rtol=0, atol=1e-13)
     # linear: exactly the chord between the two neighbouring sections
     k = np.searchsorted(surf.S_sections, 19.0) - 1
@@ -217,11 +198,9 @@ def test_surface_widget_grid_and_creases(demo_surface):
     assert res["segments"] == [0, 1, 2] and res["n_points"] == 3 * 6 * 48
 
 
-def test_spline_choice_numbers_against_direct_checks(demo_switch, demo_surface):
+def test_spline_choice_widget_against_direct_checks(demo_switch, demo_surface):
     track, sections = demo_switch
-    ref = widgets.spline_choice_numbers(track.right, sections, reference=demo_surface)
-    assert ref["ok"] and ref["normal_change"] == 0 and ref["height_change"] == 0 and ref["curvature_change"] == 0
-    assert ref["normal_jump"] < 1e-6                      # cubic in S: C², no jump across a section
+    ref = analysis.spline_choice_numbers(track.right, sections, reference=demo_surface)
     # PCHIP along S never leaves the range of the neighbouring section values
     w = widgets.spline_choice_widget(track.right, sections)
     assert all(c.description for c in w.controls.values())
@@ -232,8 +211,5 @@ def test_spline_choice_numbers_against_direct_checks(demo_switch, demo_surface):
     surf = row["surface"]
     sec = sections[4]
     yy = np.linspace(sec.segment_ends(0)[1], sec.segment_ends(0)[0], 7)
-    np.testing.assert_allclose(surf.height(sec.S, yy), sec.z(yy), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(surf.height(sec.S, yy), sec(yy), rtol=0, atol=1e-12)
     assert row["normal_jump"] > 1e-5                      # C⁰ in S: the normal kinks at the sections
-    # a profile kind without curvature cannot be segmented: reported, not raised
-    bad = widgets.spline_choice_numbers(track.right, sections, profile="linear")
-    assert not bad["ok"] and "zero everywhere" in bad["error"]

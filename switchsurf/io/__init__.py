@@ -1,1 +1,16 @@
-"""Readers and writers: switchsurf's native text formats and the field's formats."""
+"""Readers and writers, one module per format; reading and cleaning live here.
+
+switchsurf's native text formats:
+
+- :mod:`~switchsurf.io.track` — track files (``switchsurf-track v1``);
+- :mod:`~switchsurf.io.profiles` — profile sections (``switchsurf-profiles v1``).
+
+The field's formats (data in CONTACT's frame: mm, y to the right, z down):
+
+- :mod:`~switchsurf.io.slcs` — CONTACT slices files, and slice sets;
+- :mod:`~switchsurf.io.simpack` — SIMPACK ``.prr``/``.prw``;
+- :mod:`~switchsurf.io.miniprof` — MiniProf ``.ban``/``.whl``;
+- :mod:`~switchsurf.io.plain` — two plain columns;
+- :mod:`~switchsurf.io.profile_files` — any of the three profile formats by extension;
+- :mod:`~switchsurf.io.clean` — the checks and repairs of a measured profile.
+"""

@@ -1,4 +1,4 @@
-"""The machinery under switchsurf's native text formats (DESIGN §4).
+"""The machinery under switchsurf's native text formats.
 
 A native file is comma-separated text::
 

@@ -1,4 +1,4 @@
-"""Native profile files: ``switchsurf-profiles v1`` (DESIGN §4).
+"""Native profile files: ``switchsurf-profiles v1``.
 
 One row per node, columns ``section,S,y,z``; the track curve the sections
 belong to and the units are declared in the file::

@@ -1,4 +1,4 @@
-"""Native track files: ``read_track`` and ``write_track`` (DESIGN §4).
+"""Native track files: ``read_track`` and ``write_track``.
 
 Format ``switchsurf-track v1``::
 

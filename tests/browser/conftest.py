@@ -64,7 +64,7 @@ SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
 # take 3-10 s here; a page that has not shown its widgets within this bound
 # has stalled, and the test fails with the page's screenshot and the log of
 # Voilà and its kernel. (Stalls came from the Output-widget capture of
-# ipywidgets.interactive under Voilà's executor; switchsurf.widgets.Interactive
+# ipywidgets.interactive under Voilà's executor; switchsurf.course.widgets.Interactive
 # fills its output area itself, see tests/test_notebook_execution.py.)
 NOTEBOOK_LOAD_TIMEOUT = 60_000  # ms
 UPDATE_TIMEOUT = 20_000  # ms, one slider move -> new text and figure

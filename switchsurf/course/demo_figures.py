@@ -14,8 +14,9 @@ import time
 
 import numpy as np
 
-from .export import surface_mesh, write_obj
-from .surface import SwitchSurface, segment_name
+from ..export import surface_mesh, write_obj
+from ..segments import segment_name
+from ..surfaces.thesis import SwitchSurface
 
 __all__ = ["surface_demo", "evaluation_speed"]
 

@@ -11,9 +11,9 @@ from importlib import resources
 
 import numpy as np
 
-from .segments import ROMAN
+from ..segments import segment_name
 
-__all__ = ["load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
+__all__ = ["load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path", "contact_path",
            "track_summary", "run"]
 
 
@@ -31,19 +31,24 @@ def switch_path():
     return pathlib.Path(str(_data("demo_switch.csv")))
 
 
+def contact_path(name=""):
+    """Path of the shipped CONTACT switch-and-crossing data (``data/contact/``), or of one file in it."""
+    return pathlib.Path(str(_data("contact"))) / name
+
+
 def load_sections(spline="cubic", **options):
     """The demo switch's profile sections (right rail, S = 4 … 26 m).
 
     ``spline`` and ``options`` are passed to :func:`~switchsurf.read_profiles`.
     """
-    from .io.profiles import read_profiles
+    from ..io.profiles import read_profiles
 
     return read_profiles(switch_path(), spline=spline, **options)
 
 
 def load_end_profiles(spline="cubic"):
     """(incoming, outgoing): the stock rail alone before the toe and the full blade beyond."""
-    from .io.profiles import read_profiles
+    from ..io.profiles import read_profiles
 
     return tuple(read_profiles(pathlib.Path(str(_data(n))), spline=spline)[0]
                  for n in ("demo_incoming.csv", "demo_outgoing.csv"))
@@ -60,7 +65,7 @@ def load(spline="cubic", **options):
 
 def load_track():
     """The demo :class:`~switchsurf.track.Track` (center, left and right curves)."""
-    from .io.track import read_track
+    from ..io.track import read_track
 
     return read_track(track_path())
 
@@ -108,9 +113,9 @@ def _print_sections(sections):
     for sec in sections:
         a, b = sec.segment_ends(0)
         yy = np.linspace(min(a, b), max(a, b), 401)
-        crown = 1000 * float(np.max(sec.z(yy)))
+        crown = 1000 * float(np.max(sec(yy)))
         bp = " ".join(f"{1000 * v:8.2f}" for v in sec.breakpoints)
-        names = "".join(ROMAN[j] + ("," if j < sec.n_segments - 1 else "") for j in range(sec.n_segments))
+        names = "".join(segment_name(j) + ("," if j < sec.n_segments - 1 else "") for j in range(sec.n_segments))
         print(f"  {sec.S:6.2f}  {names:9s} {bp:40s} {crown:8.2f}")
 
 
@@ -136,7 +141,7 @@ def run(out_dir="demo-output"):
     written["track"] = out / "track_plan_elevation.png"
     fig.savefig(written["track"], dpi=120)
 
-    from .demo_surface import surface_demo
+    from .demo_figures import surface_demo
 
     # first: it times the sections' segmentation, which printing them would do
     numbers = surface_demo(out, track, sections)
@@ -151,7 +156,7 @@ def run(out_dir="demo-output"):
     print(f"  S range              {lo:.3f} … {hi:.3f} m (sections {numbers['S_sections'][0]:.2f} … "
           f"{numbers['S_sections'][1]:.2f} m, swept ends beyond)")
     print(f"  largest join crease  {numbers['max_crease_deg']:.2f}° between "
-          f"{ROMAN[numbers['crease_join']]} and {ROMAN[numbers['crease_join'] + 1]} at S = {numbers['crease_S']:.2f} m")
+          f"{segment_name(numbers['crease_join'])} and {segment_name(numbers['crease_join'] + 1)} at S = {numbers['crease_S']:.2f} m")
     print(f"  build                {1000 * numbers['build_seconds']:.1f} ms "
           f"(+ {1000 * numbers['segmentation_seconds']:.1f} ms segmenting the sections)")
     print(f"  evaluation speed     {numbers['points_per_second']:.3g} points/s (point + tangents + normal)")

@@ -10,7 +10,7 @@ For every query (segment j, t, S), separately:
    through (S_k, z_k(t)) with :func:`switchsurf.splines.make_spline`;
 3. evaluate both at S.
 
-Nothing is shared with the fast evaluators of :mod:`switchsurf._evaluate`
+Nothing is shared with the fast evaluators of :mod:`switchsurf.surfaces.skinning`
 except the sections themselves, so agreement between the two is evidence
 that the fast path is exact.
 """
@@ -20,13 +20,13 @@ from __future__ import annotations
 import numpy as np
 from scipy import integrate, optimize
 
-from .splines import make_spline
+from ..splines import make_spline
 
 __all__ = ["literal_local", "literal_nodes"]
 
 
 def _speed(section, y):
-    return float(np.sqrt(1.0 + section.z(y, 1) ** 2))
+    return float(np.sqrt(1.0 + section(y, 1) ** 2))
 
 
 def _arc_from(section, y0, y1):
@@ -57,7 +57,7 @@ def literal_nodes(surface, segment, t):
             # the arc length from y_start, as a function of y, is monotone on the segment
             y = optimize.brentq(lambda v: abs(_arc_from(sec, y_start, v)) - t * total,
                                 y_start, y_end, xtol=1e-16, rtol=8.9e-16, maxiter=200)
-        out[k] = y, float(sec.z(y))
+        out[k] = y, float(sec(y))
     return out
 
 

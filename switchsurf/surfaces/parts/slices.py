@@ -8,8 +8,8 @@ part p runs from feature p to feature p+1. A part may be absent in some
 slices (an "interruption", e.g. the crossing nose before it begins); only
 leading or trailing parts can be absent.
 
-Conventions (DESIGN §3, issue 6)
---------------------------------
+Conventions
+-----------
 CONTACT's (u, y_c, z_c) in mm map to switchsurf's track frame (S, y, z) in
 metres as ``S = u/1000``, ``y = -y_c/1000``, ``z = -z_c/1000`` (CONTACT's y
 points right and z down; switchsurf's frame is x forward, y left, z up). A
@@ -19,151 +19,19 @@ CONTACT reads a left rail, as the mirror image of the right-rail data:
 side outwards — is kept and parts keep their numbers. Parts are numbered from
 0 on the track-centre side.
 
-Cleaning, each step reported in a :class:`~switchsurf.errors.SwitchSurfWarning`
-(never silent) or refused with a :class:`~switchsurf.errors.ProfileError`:
-
-- plain-text profiles without unit are metres when every coordinate lies
-  within ±1, else mm (``profile_scale=`` overrides: mm per file unit);
-- a profile whose extent is below 1 mm or above 5 m after conversion is
-  refused ("absurd units");
-- points closer than 1e-3 of the profile's largest point spacing to the
-  previous kept point are merged into it (the later one is dropped);
-- a profile whose y_c decreases from first to last point is reversed;
-- a zig-zag (a turn back by more than 150° between consecutive segments) or a
-  loop (two non-neighbouring segments that cross) is refused, naming the
-  lines of the profile file;
-- features must be strictly increasing among the present ones, absent (< 0)
-  only at the start or end, at least two present; the last present feature is
-  clipped to the profile's end (so 999 means "to the end"); any other feature
-  beyond the end, or a part shorter than 1 µm, is refused.
 """
 
 from __future__ import annotations
 
-import os
-import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .errors import DataFormatError, ProfileError, SwitchSurfWarning
-from .io import contact
+from ...errors import ProfileError
 
-__all__ = ["SliceSet", "read_slices", "clean_profile"]
+__all__ = ["SliceSet"]
 
-#: A feature at or beyond this many metres of arc length reads "to the end".
-_ZIGZAG_DEG = 150.0
-_MIN_EXTENT_MM, _MAX_EXTENT_MM = 1.0, 5000.0
-_MIN_PART = 1e-6  # m
-
-
-def _segments_cross(p, lines, path, section):
-    """Raise when two non-neighbouring segments of the polyline p (n, 2) cross."""
-    a, b = p[:-1], p[1:]
-    n = a.shape[0]
-    lo = np.minimum(a, b)
-    hi = np.maximum(a, b)
-    # sweep in blocks to bound memory
-    for i0 in range(0, n, 256):
-        i1 = min(n, i0 + 256)
-        ia = np.arange(i0, i1)[:, None]
-        jb = np.arange(n)[None, :]
-        cand = (jb > ia + 1)
-        cand &= (lo[None, :, 0] <= hi[i0:i1, None, 0]) & (lo[i0:i1, None, 0] <= hi[None, :, 0])
-        cand &= (lo[None, :, 1] <= hi[i0:i1, None, 1]) & (lo[i0:i1, None, 1] <= hi[None, :, 1])
-        ii, jj = np.nonzero(cand)
-        if ii.size == 0:
-            continue
-        ii = ii + i0
-
-        def orient(o, q, r):
-            return (q[:, 0] - o[:, 0]) * (r[:, 1] - o[:, 1]) - (q[:, 1] - o[:, 1]) * (r[:, 0] - o[:, 0])
-
-        d1 = orient(a[ii], b[ii], a[jj])
-        d2 = orient(a[ii], b[ii], b[jj])
-        d3 = orient(a[jj], b[jj], a[ii])
-        d4 = orient(a[jj], b[jj], b[ii])
-        hit = (d1 * d2 < 0) & (d3 * d4 < 0)
-        if np.any(hit):
-            k = int(np.argmax(hit))
-            i, j = int(ii[k]), int(jj[k])
-            raise ProfileError(f"the profile crosses itself (a loop): the segment from line {lines[i]} to "
-                               f"{lines[i + 1]} crosses the one from line {lines[j]} to {lines[j + 1]}",
-                               file=path, line=int(lines[i]), section=section,
-                               fix="remove the points of the loop or reorder them")
-
-
-def clean_profile(y, z, lines=None, *, path=None, section=None):
-    """Check and repair one profile in CONTACT's frame (mm), as documented above.
-
-    Parameters
-    ----------
-    y, z : array_like, shape (n,)
-        Points in mm, y to the right, z down.
-    lines : array_like of int, shape (n,), optional
-        Line number of each point in ``path``, for messages.
-    path : str, optional
-        The profile file, for messages.
-    section : int, optional
-        Slice index, for messages.
-
-    Returns
-    -------
-    y, z : ndarray, shape (m,)
-        The cleaned points (mm).
-    lines : ndarray, shape (m,)
-        Their line numbers.
-    repairs : list of str
-        One sentence per repair applied (empty when none).
-
-    Raises
-    ------
-    ProfileError
-        Absurd extent, fewer than 4 distinct points, a zig-zag or a loop.
-    """
-    y = np.asarray(y, dtype=float)
-    z = np.asarray(z, dtype=float)
-    lines = np.arange(1, y.size + 1) if lines is None else np.asarray(lines)
-    repairs = []
-    where = dict(file=path, section=section)
-    if not (np.all(np.isfinite(y)) and np.all(np.isfinite(z))):
-        i = int(np.argmax(~(np.isfinite(y) & np.isfinite(z))))
-        raise ProfileError("NaN or infinity in the points", line=int(lines[i]), **where)
-    extent = max(np.ptp(y), np.ptp(z)) if y.size else 0.0
-    if not (_MIN_EXTENT_MM <= extent <= _MAX_EXTENT_MM):
-        raise ProfileError(f"the profile spans {extent:.3g} mm, absurd for a rail: its unit is probably wrong",
-                           fix="give profile_scale= (mm per file unit: 1000 for metres, 1 for mm)", **where)
-    d = np.hypot(np.diff(y), np.diff(z))
-    thr = 1e-3 * d.max()
-    keep = list(range(y.size))
-    if np.any(d < thr):
-        keep = [0]
-        for i in range(1, y.size):
-            if np.hypot(y[i] - y[keep[-1]], z[i] - z[keep[-1]]) >= thr:
-                keep.append(i)
-    if len(keep) < y.size:
-        dropped = y.size - len(keep)
-        first = int(lines[sorted(set(range(y.size)) - set(keep))[0]])
-        repairs.append(f"merged {dropped} point(s) closer than {thr:.3g} mm (1e-3 of the largest spacing) "
-                       f"into their predecessor, first at line {first}")
-        keep = np.array(keep)
-        y, z, lines = y[keep], z[keep], lines[keep]
-    if y.size < 4:
-        raise ProfileError(f"{y.size} distinct point(s); a profile spline needs at least 4", **where)
-    if y[-1] < y[0]:
-        y, z, lines = y[::-1].copy(), z[::-1].copy(), lines[::-1].copy()
-        repairs.append("reversed the point order (y decreased from first to last point)")
-    t = np.stack([np.diff(y), np.diff(z)], axis=1)
-    t /= np.linalg.norm(t, axis=1, keepdims=True)
-    cosang = np.sum(t[:-1] * t[1:], axis=1)
-    bad = cosang < np.cos(np.radians(_ZIGZAG_DEG))
-    if np.any(bad):
-        i = int(np.argmax(bad)) + 1
-        ang = np.degrees(np.arccos(np.clip(cosang[i - 1], -1, 1)))
-        raise ProfileError(f"zig-zag: the profile turns back by {ang:.0f}° at the point of line {lines[i]}",
-                           line=int(lines[i]), fix="remove or reorder the point(s) there", **where)
-    _segments_cross(np.stack([y, z], axis=1), lines, path, section)
-    return y, z, lines, repairs
+_MIN_PART = 1e-6  # m, shortest part
 
 
 @dataclass(frozen=True)
@@ -381,20 +249,20 @@ class SliceSet:
         **The two modes.** ``PartsSurface(SliceSet.from_sections(sections),
         curve)`` and ``SwitchSurface(curve, sections)`` both pass through the
         sections but connect different points between them; the module
-        docstring of :mod:`switchsurf.parts` ("Thesis data in parts mode")
+        docstring of :mod:`switchsurf.surfaces.parts.surface` ("Thesis data in parts mode")
         states how far apart they are on the demo switch.
 
         Examples
         --------
         >>> from switchsurf import demo
-        >>> from switchsurf.parts import PartsSurface
+        >>> from switchsurf.surfaces.parts import PartsSurface
         >>> track, sections = demo.load()
         >>> surf = PartsSurface(SliceSet.from_sections(sections), track.right)
         >>> surf.n_segments
         3
         """
-        from .profile import ProfileSection
-        from .segments import check_segment_counts
+        from ...profile import ProfileSection
+        from ...segments import check_segment_counts
 
         sections = sorted(sections, key=lambda s: float(s.S))
         if not sections:
@@ -418,11 +286,11 @@ class SliceSet:
             for bi in b:
                 i = int(np.argmin(np.abs(y - bi)))
                 if abs(y[i] - bi) <= tol:
-                    y[i], z[i] = bi, float(sec.z(bi))
+                    y[i], z[i] = bi, float(sec(bi))
                 else:
                     i = int(np.searchsorted(y, bi))
                     y = np.insert(y, i, bi)
-                    z = np.insert(z, i, float(sec.z(bi)))
+                    z = np.insert(z, i, float(sec(bi)))
             idx = np.searchsorted(y, b)
             if side == "right":
                 y, z, idx, b = y[::-1], z[::-1], (y.size - 1 - idx)[::-1], b[::-1]
@@ -452,108 +320,3 @@ class SliceSet:
         p = self.profiles[k]
         sy = -1.0 if self.side == "right" else 1.0
         return np.stack([sy * p[:, 0] * 1000.0, -p[:, 1] * 1000.0], axis=1)
-
-    def write(self, path, *, folder=None, comment="slices written by switchsurf"):
-        """Write the set as a ``.slcs`` file plus one SIMPACK ``.prr`` per slice.
-
-        Parameters
-        ----------
-        path : str or os.PathLike
-            The ``.slcs`` file.
-        folder : str, optional
-            Sub-folder (relative to the slices file) for the profiles;
-            default: the slices file's name without extension.
-
-        Positions are written in mm; features in mm with ``-1`` for absent.
-        Reading the result with :func:`read_slices` gives this set back to
-        within the printed precision (shortest round-trip text, so exactly).
-        """
-        path = os.fspath(path)
-        base = os.path.dirname(path)
-        folder = folder or os.path.splitext(os.path.basename(path))[0]
-        os.makedirs(os.path.join(base, folder), exist_ok=True)
-        names = []
-        for k in range(self.n_slices):
-            name = f"{folder}/slice_{k + 1:03d}.prr"
-            pc = self.contact_points(k)
-            contact.write_prr(os.path.join(base, name), pc[:, 0], pc[:, 1],
-                              comment=f"slice {k + 1} at u = {self.S[k] * 1000:.6g} mm")
-            names.append(name)
-        feats = np.where(np.isnan(self.features), -1.0, self.features * 1000.0)
-        u = self.S * 1000.0
-        sf = contact.SlicesFile(u=u, u_slc=u, files=tuple(names), features=feats, u_intpol=self.u_intpol,
-                                kinks=self.kinks, accels=self.accels, path=path)
-        contact.write_slcs(path, sf, comment=comment)
-
-
-def read_slices(path, side="right", profile_scale=None):
-    """Read a CONTACT slices file and its profiles into a :class:`SliceSet`.
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        The ``.slcs`` file; profile files are looked up relative to its folder.
-    side : {"right", "left"}
-        The rail the file describes (see the module docstring for the
-        mirroring applied to a left rail).
-    profile_scale : float, optional
-        mm per unit of plain-text profiles (1000: metres); default: guessed
-        per file (metres when every coordinate lies within ±1).
-
-    Returns
-    -------
-    SliceSet
-        In switchsurf's track frame (metres); ``S = u/1000``.
-
-    Raises
-    ------
-    DataFormatError
-        Anything :func:`switchsurf.io.contact.read_slcs` refuses; a missing or
-        unreadable profile file (naming the slices file, line and slice).
-    ProfileError
-        A profile or feature record that fails the checks above.
-
-    Warns
-    -----
-    SwitchSurfWarning
-        Once, listing every repair and every unit guess.
-    """
-    if side not in ("right", "left"):
-        raise ProfileError(f"side = {side!r} must be 'right' or 'left'")
-    path = os.fspath(path)
-    sf = contact.read_slcs(path)
-    profiles, files, repairs, guessed = [], [], [], []
-    for k in range(sf.n_slices):
-        ppath = sf.profile_path(k)
-        if not os.path.isfile(ppath):
-            raise DataFormatError(f"profile file {sf.files[k]!r} of slice {k} not found (looked for {ppath})",
-                                  file=path, line=sf.slice_lines[k], section=k, S=sf.u[k] / 1000,
-                                  fix="check the name, and that it is relative to the slices file's folder")
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", SwitchSurfWarning)
-                prof = contact.read_profile(ppath, scale=profile_scale, warn=False)
-        except DataFormatError as exc:
-            raise DataFormatError(f"profile of slice {k} (line {sf.slice_lines[k]} of {path}): {exc.what}",
-                                  file=exc.file, line=exc.line, section=k, S=sf.u[k] / 1000,
-                                  fix=exc.fix) from None
-        ext = os.path.splitext(ppath)[1].lower()
-        if profile_scale is None and ext not in (".prr", ".prw", ".ban", ".whl") and prof.scale == 1000.0:
-            guessed.append(sf.files[k])
-        yc, zc, _, rep = clean_profile(prof.y, prof.z, prof.lines, path=ppath, section=k)
-        repairs += [f"slice {k} ({sf.files[k]}): {r}" for r in rep]
-        sy = -1.0 if side == "right" else 1.0
-        profiles.append(np.stack([sy * yc / 1000.0, -zc / 1000.0], axis=1))
-        files.append(ppath)
-    if guessed:
-        repairs.insert(0, f"{len(guessed)} plain-text profile(s) without unit had every coordinate within ±1 "
-                          f"and were read as metres ({guessed[0]}"
-                          + (f" ... {guessed[-1]})" if len(guessed) > 1 else ")")
-                          + "; pass profile_scale= to override")
-    feats = None if sf.features is None else np.where(sf.features < 0, np.nan, sf.features / 1000.0)
-    out = SliceSet.from_arrays(sf.u / 1000.0, profiles, feats, side=side, u_intpol=sf.u_intpol, path=path,
-                               files=files, lines=sf.slice_lines, feature_lines=sf.feature_lines,
-                               repairs=repairs, source=sf, kinks=sf.kinks, accels=sf.accels)
-    if repairs:
-        warnings.warn(f"{path}: " + "; ".join(repairs), SwitchSurfWarning, stacklevel=2)
-    return out

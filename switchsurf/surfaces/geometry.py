@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .rotation import rotation_matrix
+from ..rotation import rotation_matrix
 
 __all__ = ["track_jets", "slice_track", "global_derivatives", "principal_curvatures"]
 

@@ -8,10 +8,74 @@ from __future__ import annotations
 
 import numpy as np
 
-from .surface import segment_name
+from ..errors import DomainError
+from ..segments import segment_name
 
 #: One colour per curve, used wherever curves are drawn.
 CURVE_COLOURS = {"center": "0.35", "left": "tab:blue", "right": "tab:red"}
+
+
+class SliceView:
+    """One slice of a parts-mode surface seen as a thesis-mode section, for the plots.
+
+    It answers what the plots ask of a :class:`~switchsurf.profile.ProfileSection`:
+    ``S``, the points' ``y`` and ``z``, ``sec(y)``, ``breakpoints`` and
+    ``segment_ends(j)``. A slice is a parametric curve, so ``sec(y)`` is the
+    surface's height at this slice's S (the first root from the track-centre
+    side where a vertical face makes y ambiguous); the surface reproduces the
+    slice there.
+
+    Attributes
+    ----------
+    S : float
+        Slice position (m).
+    y, z : ndarray, shape (m_k,)
+        The slice's points (m), from the track-centre side.
+    curve : {"right", "left"}
+    label : int
+        Slice index.
+    """
+
+    def __init__(self, surface, k):
+        self._surface = surface
+        self.label = k
+        self.S = float(surface.slices.S[k])
+        pts = surface.slices.profiles[k]
+        self.y, self.z = pts[:, 0].copy(), pts[:, 1].copy()
+        self.curve = surface.side
+
+    def __call__(self, y, nu=0):
+        if nu != 0:
+            raise DomainError("a slice gives heights only (nu = 0); use PartsSurface.local_point for derivatives")
+        return self._surface.height(self.S, y)
+
+    @property
+    def n_segments(self):
+        """Number of parts."""
+        return self._surface.n_segments
+
+    @property
+    def breakpoints(self):
+        """y (m) of the slice's present features, increasing like ``ProfileSection.breakpoints``."""
+        sl = self._surface.slices
+        f = sl.features[self.label]
+        return np.sort(np.interp(f[np.isfinite(f)], sl.arc_length(self.label), self.y))
+
+    def segment_ends(self, j):
+        """(y_start, y_end) of part j at this slice (m), from the track-centre side; NaN where absent."""
+        y = self._surface.local_point(j, np.array([0.0, 1.0]), self.S)[:, 0]
+        return float(y[0]), float(y[1])
+
+    def __repr__(self):
+        return f"<SliceView {self.label} S={self.S:.6g} m, {self.y.size} points, {self.curve} rail>"
+
+
+def sections_of(surface):
+    """The sections a surface was built from: ``surface.sections`` in thesis mode, a
+    :class:`SliceView` per slice in parts mode (tuple)."""
+    if hasattr(surface, "slices"):
+        return tuple(SliceView(surface, k) for k in range(surface.slices.n_slices))
+    return tuple(surface.sections)
 
 
 def plot_track(track, *, frames_every=3.0, axis_length=0.6):
@@ -97,8 +161,7 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
     """
     import matplotlib.pyplot as plt
 
-    from .errors import SegmentationError
-    from .segments import ROMAN
+    from ..errors import SegmentationError
 
     if hasattr(sections, "breakpoints"):
         sections = [sections]
@@ -115,7 +178,7 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
             m = sec.n_segments
         except SegmentationError as exc:
             yy = np.linspace(sec.y[0], sec.y[-1], samples)
-            ax.plot(1000 * yy, 1000 * (sec.z(yy) + shift), color="0.6",
+            ax.plot(1000 * yy, 1000 * (sec(yy) + shift), color="0.6",
                     label=f"{name}: {exc.what[:40]}")
             continue
         for j in range(m):
@@ -124,11 +187,11 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
             col = SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)]
             label = None
             if j not in named:
-                label = f"segment {ROMAN[j] if j < len(ROMAN) else j + 1}"
+                label = f"segment {segment_name(j)}"
                 named.add(j)
-            ax.plot(1000 * yy, 1000 * (sec.z(yy) + shift), color=col, lw=1.4, label=label)
+            ax.plot(1000 * yy, 1000 * (sec(yy) + shift), color=col, lw=1.4, label=label)
         bp = sec.breakpoints
-        ax.plot(1000 * bp, 1000 * (sec.z(bp) + shift), "o", color="k", ms=3.5,
+        ax.plot(1000 * bp, 1000 * (sec(bp) + shift), "o", color="k", ms=3.5,
                 label="breakpoints" if k == 0 else None)
         if nodes:
             ax.plot(1000 * sec.y, 1000 * (np.asarray(sec.z) + shift), ".", color="0.4", ms=1.5)
@@ -188,9 +251,9 @@ def plot_skinning(surface, ax=None, *, t=(0.0, 0.5, 1.0), samples=200):
     else:
         fig = ax.figure
     S_k = surface.S_sections
-    for sec in surface.sections:
+    for sec in sections_of(surface):
         yy = np.linspace(sec.y[0], sec.y[-1], samples)
-        ax.plot(np.full_like(yy, sec.S), 1000 * yy, 1000 * sec.z(yy), color="0.45", lw=0.9)
+        ax.plot(np.full_like(yy, sec.S), 1000 * yy, 1000 * sec(yy), color="0.45", lw=0.9)
     S = np.linspace(S_k[0], S_k[-1], samples)
     for j in range(surface.n_segments):
         col = SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)]
@@ -265,11 +328,11 @@ def plot_surface(surface, ax=None, *, segments=None, n_t=15, n_S=120, S=None, vi
                             rstride=1, cstride=1, linewidth=0, antialiased=True, shade=True)
     for S_k in surface.S_sections:
         if grid.S[0] <= S_k <= grid.S[-1]:
-            sec = surface.sections[int(np.flatnonzero(surface.S_sections == S_k)[0])]
+            sec = sections_of(surface)[int(np.flatnonzero(surface.S_sections == S_k)[0])]
             ends = [sec.segment_ends(j) for j in segs]
             lo, hi = min(min(e) for e in ends), max(max(e) for e in ends)
             yy = np.linspace(lo, hi, 200)
-            ax.plot(np.full_like(yy, S_k), 1000 * yy, 1000 * sec.z(yy), color="k", lw=0.8)
+            ax.plot(np.full_like(yy, S_k), 1000 * yy, 1000 * sec(yy), color="k", lw=0.8)
     _local_axes_3d(ax)
     ax.view_init(*SURFACE_VIEWS[view])
     names = ", ".join(segment_name(j) for j in segs)

@@ -5,7 +5,7 @@ Everything here works on flat arrays of queries (segment ``j``, parameter
 
     D[q, a, b, c] = ∂^(a+b) p_c / ∂t^a ∂S^b  at query q,   p = (y, z),
 
-for a ≤ ``nt`` and b ≤ ``nS``. :mod:`switchsurf.surface` turns them into
+for a ≤ ``nt`` and b ≤ ``nS``. :mod:`switchsurf.surfaces.thesis` turns them into
 global points, tangents, normals and curvatures. Three exact evaluators:
 
 - :class:`TensorPatch` — longitudinal scheme linear in its data and

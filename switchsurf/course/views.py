@@ -1,0 +1,466 @@
+"""The course's interactive views: one plain function per chapter.
+
+Each ``show_*`` function prints a few rounded numbers, draws a matplotlib
+figure and returns a dict of the numbers, so pytest can call it directly and
+:mod:`switchsurf.course.widgets` can wrap it in controls. Under the inline
+backend a figure is shown as it is drawn; under any other it is closed
+(the returned dict keeps it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..segments import segment_name
+from .analysis import (CHOICE_HEADER, format_choice_row, noisy_section, profile_overshoot,
+                       spline_choice_numbers, with_kind)
+
+__all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_node_interpolation",
+           "show_surface", "show_spline_choice"]
+
+
+def _render(fig):
+    """Show ``fig`` now (inside the widget's output area); close it where nothing shows it."""
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    if "inline" in matplotlib.get_backend() or "ipympl" in matplotlib.get_backend():
+        plt.show()
+    else:
+        plt.close(fig)
+    return fig
+
+
+def show_rotation(phi=0.3, theta=0.1, psi=0.6, point=(0.6, 0.4, 0.3), origin=(0.5, 0.2, 0.1)):
+    """Print A = Rz(ψ)Ry(θ)Rx(φ) and draw frame 2 in frame 1 with r1 = R + A·r2 (thesis Fig. 7).
+
+    Parameters
+    ----------
+    phi, theta, psi : float
+        Euler angles (rad).
+    point : (3,) float
+        r2, a point in frame 2.
+    origin : (3,) float
+        R, the origin of frame 2 in frame 1.
+
+    Returns
+    -------
+    dict
+        ``A`` (3, 3) and ``r1`` (3,).
+    """
+    import matplotlib.pyplot as plt
+
+    from ..rotation import rotation_matrix
+
+    A = rotation_matrix(phi, theta, psi)
+    R, r2 = np.asarray(origin, float), np.asarray(point, float)
+    r1 = R + A @ r2
+    print("A = Rz(ψ)·Ry(θ)·Rx(φ) =")
+    print(np.array2string(np.round(A, 4) + 0.0, precision=4, floatmode="fixed", suppress_small=True))
+    print("r1 = R + A·r2 =", np.array2string(np.round(r1, 4) + 0.0, precision=4, floatmode="fixed"))
+    fig = plt.figure(figsize=(5.5, 5))
+    ax = fig.add_subplot(projection="3d")
+    for k, (c, lab) in enumerate(zip(("tab:red", "tab:green", "tab:blue"), "XYZ")):
+        e = np.eye(3)[k]
+        ax.quiver(0, 0, 0, *e, color="0.6", arrow_length_ratio=0.08)
+        ax.text(*(1.08 * e), f"{lab}₁", color="0.4")
+        ax.quiver(*R, *A[:, k], color=c, arrow_length_ratio=0.08, linewidth=2)
+        ax.text(*(R + 1.1 * A[:, k]), f"{lab.lower()}₂", color=c)
+    ax.plot(*np.c_[np.zeros(3), R], "k:", lw=1)
+    ax.plot(*np.c_[R, r1], "k--", lw=1)
+    ax.plot(*np.c_[np.zeros(3), r1], color="tab:purple", lw=1.5)
+    ax.scatter(*r1, color="tab:purple", s=30)
+    ax.text(*r1, "  P", color="tab:purple")
+    ax.set(xlim=(-1, 1.5), ylim=(-1, 1.5), zlim=(-1, 1.5), xlabel="X₁", ylabel="Y₁", zlabel="Z₁",
+           title="frame 2 (colour) in frame 1 (grey): r₁ = R + A·r₂")
+    _render(fig)
+    return {"A": A, "r1": r1, "figure": fig}
+
+
+def show_track_frame(track, S=10.0, curve="center"):
+    """Print the frame of ``track[curve]`` at S and draw the plan with that frame.
+
+    Returns
+    -------
+    dict
+        ``R`` (3,) position (m), ``A`` (3, 3) frame, ``angles`` (3,) φ, θ, ψ (rad).
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import CURVE_COLOURS
+
+    cv = track[curve]
+    S = float(np.clip(S, *cv.S_range))
+    R, A, ang = cv.position(S), cv.frame(S), cv.angles(S)
+    print(f"{curve} curve at S = {S:.3f} m")
+    print("R =", np.array2string(np.round(R, 4) + 0.0, precision=4, floatmode="fixed"), "m")
+    print("φ, θ, ψ =", np.array2string(np.round(ang, 6) + 0.0, precision=6, floatmode="fixed"), "rad")
+    fig, (plan, side) = plt.subplots(1, 2, figsize=(11, 3.8), layout="constrained")
+    for name, c in track.curves().items():
+        s = np.linspace(*c.S_range, 300)
+        P = c.position(s)
+        plan.plot(P[:, 0], P[:, 1], color=CURVE_COLOURS[name], lw=1)
+    for k, col in enumerate(("k", CURVE_COLOURS[curve], "tab:green")):
+        plan.annotate("", R[:2] + A[:2, k], R[:2], arrowprops=dict(arrowstyle="->", color=col))
+    plan.plot(*R[:2], "o", color=CURVE_COLOURS[curve])
+    plan.set(aspect="equal", xlabel="X (m)", ylabel="Y (m)", title="plan, frame at S (x black, y coloured)")
+    # cross-section view looking along x: the frame's y and z axes show the cant
+    ey, ez = A[:, 1], A[:, 2]
+    horiz = np.cross([0, 0, 1.0], A[:, 0])
+    horiz /= np.linalg.norm(horiz)
+    for vec, col, lab in ((ey, CURVE_COLOURS[curve], "y"), (ez, "tab:green", "z")):
+        u = np.array([vec @ horiz, vec[2]])
+        side.annotate("", u, (0, 0), arrowprops=dict(arrowstyle="->", color=col, lw=2))
+        side.text(*(1.08 * u), lab, color=col)
+    side.axhline(0, color="0.7", lw=0.8)
+    side.set(xlim=(-1.3, 1.3), ylim=(-0.3, 1.3), aspect="equal",
+             title=f"looking forward: bank φ = {ang[0]:.4f} rad", xlabel="horizontal (left +)", ylabel="up")
+    _render(fig)
+    return {"R": R, "A": A, "angles": ang, "figure": fig}
+
+
+def _mm(v, digits=4):
+    return np.round(1000 * np.asarray(v, float), digits) + 0.0
+
+
+def show_profile(sections, section=0, kind="cubic", samples=1500):
+    """One section's nodes and its spline z(y) of the chosen kind, and every kind side by side.
+
+    Left: the whole section, nodes and spline (thesis Figs 2, 4, 5, 8).
+    Right: every other kind minus the cubic spline (µm, clipped at ±60 µm),
+    the chosen one thick: the kinds part company where the outline bends
+    sharply, in the gap between blade and stock rail and at the corners.
+
+    Parameters
+    ----------
+    sections : sequence of ProfileSection
+    section : int
+        Index into ``sections``.
+    kind : str
+        A name of :data:`switchsurf.SPLINE_KINDS` (``smoothing`` with the
+        fixed λ = :data:`~switchsurf.course.analysis.SMOOTHING_LAM`).
+
+    Returns
+    -------
+    dict
+        ``S`` (m), ``n_nodes``, ``kind``, ``overshoot`` (m) and ``overshoot_y``
+        (m) of this kind, ``max_from_cubic`` (m, largest |z − z_cubic| over the
+        section), ``node_residual`` (m, largest |z(y_i) − z_i|, zero for the
+        interpolating kinds), ``y`` and ``z`` (samples, m), ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..splines import SPLINE_KINDS
+
+    base = sections[int(section)]
+    sec = with_kind([base], kind)[0]
+    cubic = with_kind([base], "cubic")[0]
+    yy = np.linspace(sec.y[0], sec.y[-1], samples)
+    zz = sec(yy)
+    over, over_y = profile_overshoot(sec)
+    dev = float(np.max(np.abs(zz - cubic(yy))))
+    resid = float(np.max(np.abs(sec(sec.y) - np.asarray(sec.z))))
+    print(f"section {base.label if base.label is not None else section} at S = {sec.S:.3f} m: "
+          f"{sec.y.size} nodes, y from {1000 * sec.y[0]:.3f} to {1000 * sec.y[-1]:.3f} mm")
+    print(f"{kind}: overshoot {1e6 * over:.3f} µm (at y = {1000 * over_y:.3f} mm), "
+          f"largest difference from cubic {1e6 * dev:.3f} µm, largest miss of a node {1e6 * resid:.3f} µm")
+
+    fig, (whole, diff) = plt.subplots(1, 2, figsize=(12, 4.2), width_ratios=[1.3, 1], layout="constrained")
+    whole.plot(1000 * sec.y, 1000 * np.asarray(sec.z), ".", color="0.3", ms=2.5, label="nodes")
+    whole.plot(1000 * yy, 1000 * zz, color="tab:red", lw=1.2, label=f"z(y), {kind}")
+    whole.set(xlabel="y (mm), to the left", ylabel="z (mm)",
+              title=f"section at S = {sec.S:.2f} m: nodes and the spline z(y)")
+    whole.grid(alpha=0.3)
+    whole.legend(fontsize="small", loc="lower left")
+    # every kind against the cubic spline: where and by how much they differ
+    z_cubic = cubic(yy)
+    for other in SPLINE_KINDS:
+        if other == "cubic":
+            continue
+        zc = zz if other == kind else with_kind([base], other)[0](yy)
+        diff.plot(1000 * yy, 1e6 * (zc - z_cubic), lw=2.2 if other == kind else 0.7,
+                  color="tab:red" if other == kind else None, label=other, zorder=3 if other == kind else 2)
+    diff.axhline(0, color="k", lw=0.8)
+    diff.set(xlabel="y (mm)", ylabel="z − z_cubic (µm)", ylim=(-60, 60),
+             title="every kind minus the cubic spline (chosen kind thick)")
+    diff.grid(alpha=0.3)
+    diff.legend(fontsize="x-small", ncol=2, loc="lower left")
+    _render(fig)
+    return {"S": sec.S, "n_nodes": int(sec.y.size), "kind": kind, "overshoot": over, "overshoot_y": over_y,
+            "max_from_cubic": dev, "node_residual": resid, "y": yy, "z": zz, "figure": fig}
+
+
+def show_segments(sections, section=3, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
+                  spline="cubic", lam=1e-8, seed=0, samples=3000):
+    """z'' of one section, its sign, and the segments it gives (thesis ch. 2.5, Fig. 11).
+
+    Parameters
+    ----------
+    sections : sequence of ProfileSection
+    section : int
+        Index into ``sections``.
+    noise_um : float
+        Standard deviation of Gaussian noise added to z (µm), seeded.
+    min_width_mm : float
+        Narrowest run of one sign of z'' kept as a segment (mm).
+    curvature_threshold : float
+        Smallest peak |κ| of a run kept as a segment (1/m).
+    spline : {"cubic", "smoothing", ...}
+        Profile spline kind; ``"smoothing"`` uses the fixed ``lam`` (m³).
+
+    Returns
+    -------
+    dict
+        ``raw_sign_changes`` (m), ``breakpoints`` (m), ``n_segments``,
+        ``signs`` (in segment order), ``section`` (the ProfileSection used),
+        ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import SEGMENT_COLOURS
+
+    base = sections[int(section)]
+    opts = {"spline": spline, "min_width": min_width_mm * 1e-3, "curvature_threshold": curvature_threshold}
+    if spline == "smoothing":
+        opts["lam"] = lam
+    sec = noisy_section(base, noise_um * 1e-6, seed, **opts)
+    seg = sec.segmentation
+    raw, bp = seg.raw_sign_changes, seg.breakpoints
+    m = bp.size - 1
+    signs = sec.segment_signs
+    names = [sec.segment_name(j) for j in range(m)]
+    print(f"section at S = {sec.S:.3f} m, noise {noise_um:.2f} µm, {spline} spline"
+          + (f" (λ = {lam:.0e} m³)" if spline == "smoothing" else ""))
+    print(f"z'' changes sign {raw.size} times; kept (min width {min_width_mm:.2f} mm, "
+          f"|κ| >= {curvature_threshold:.2f} 1/m): {m} segments")
+    print("breakpoints (mm):", np.array2string(_mm(bp, 3), precision=3, floatmode="fixed"))
+    print("signs of z'' in segment order", " ".join(f"{n}:{'+' if s > 0 else '−'}" for n, s in zip(names, signs)),
+          "— the thesis's three" if m == 3 and list(signs) == [-1, 1, -1] else "— NOT the thesis's I−, II+, III−")
+
+    yy = np.linspace(sec.y[0], sec.y[-1], samples)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(11, 6), sharex=True, height_ratios=[1.2, 1],
+                                      layout="constrained")
+    for j in range(m):
+        a, b = sorted(sec.segment_ends(j))
+        part = yy[(yy >= a) & (yy <= b)]
+        col = SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)]
+        top.plot(1000 * part, 1000 * sec(part), color=col, lw=1.5, label=f"segment {names[j]}" if j < 6 else None)
+    top.plot(1000 * bp, 1000 * sec(bp), "o", color="k", ms=4, label="breakpoints")
+    top.set(ylabel="z (mm)", title=f"{m} segment{'s' if m != 1 else ''} at S = {sec.S:.2f} m "
+                                     "(numbered from the gauge side)")
+    top.grid(alpha=0.3)
+    top.legend(fontsize="small", ncol=4, loc="lower left")
+    d2 = sec(yy, 2)
+    bottom.fill_between(1000 * yy, d2, 0, where=d2 > 0, color="tab:blue", alpha=0.35, label="z'' > 0")
+    bottom.fill_between(1000 * yy, d2, 0, where=d2 < 0, color="tab:red", alpha=0.35, label="z'' < 0")
+    bottom.plot(1000 * yy, d2, color="k", lw=0.6)
+    for r in raw:
+        bottom.axvline(1000 * r, color="0.5", lw=0.5, ls=":")
+    for b_ in bp[1:-1]:
+        bottom.axvline(1000 * b_, color="k", lw=1.0)
+    lim = np.percentile(np.abs(d2), 99) * 1.3 + 1e-9
+    bottom.set(xlabel="y (mm), to the left", ylabel="z'' (1/m)", ylim=(-lim, lim),
+               title="second derivative: dotted every sign change, solid the breakpoints kept "
+                     "(peaks in the gap clipped)")
+    bottom.grid(alpha=0.3)
+    bottom.legend(fontsize="small", loc="lower left")
+    _render(fig)
+    return {"raw_sign_changes": raw, "breakpoints": bp, "n_segments": m, "signs": signs,
+            "section": sec, "figure": fig}
+
+
+def show_node_interpolation(surface, segment=0, t=0.5, S=12.0, samples=300):
+    """The thesis's node interpolation (ch. 3.3, Figs 12–13) at one (segment, t, S).
+
+    On every section k the point of parameter t in the segment,
+    y_k(t) = (1 − t)·y_start,k + t·y_end,k and z_k(t) = z_k(y_k(t)) (solid);
+    splines in S through (S_k, y_k(t)) and (S_k, z_k(t)) of the surface's
+    longitudinal kind; and their value at S, the interpolated point (hollow).
+    The construction is done here literally, from the sections and
+    :func:`switchsurf.splines.make_spline`; the surface's own
+    ``local_point`` is the same number by a faster road.
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    segment : int
+        0 .. n_segments − 1 (0 is segment I).
+    t : float
+        In [0, 1].
+    S : float
+        Track position (m). Beyond the first or last section (``ends="sweep"``)
+        the point is the surface's swept end, not the spline's.
+
+    Returns
+    -------
+    dict
+        ``y``, ``z`` (m), ``point`` (2,) of the interpolated point, ``global``
+        (3,) r = R(S) + A(S)·[0, y, z], ``section_points`` (n, 2) (y_k(t),
+        z_k(t)), ``S_sections`` (n,), ``segment``, ``t``, ``S``, ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import SEGMENT_COLOURS, _local_axes_3d, sections_of
+    from ..splines import make_spline
+
+    segment, t, S = int(segment), float(t), float(S)
+    S_k = np.asarray(surface.S_sections)
+    if surface.parameterisation == "y-linear":
+        pts = []
+        for sec in sections_of(surface):
+            y0, y1 = sec.segment_ends(segment)
+            y = (1.0 - t) * y0 + t * y1
+            pts.append((y, float(sec(y))))
+        nodes = np.array(pts)
+    else:  # arc-length placement of t: the surface knows where the nodes are
+        nodes = surface.local_point(segment, t, S_k)
+    spline = make_spline(S_k, nodes, surface.longitudinal, lam=surface.lam)
+    inside = S_k[0] <= S <= S_k[-1]
+    p = spline(S) if inside else surface.local_point(segment, t, S)
+    r = surface.curve.to_global(S, p[0], p[1])
+    name = segment_name(segment)
+    print(f"interpolated point: y = {1000 * p[0]:.4f} mm, z = {1000 * p[1]:.4f} mm "
+          f"(segment {name}, t = {t:.2f}, S = {S:.2f} m)")
+    print("global point r = R(S) + A(S)·[0, y, z] = [" + ", ".join(f"{v:.6f}" for v in r) + "] m"
+          + ("" if inside else "  (beyond the sections: the swept end)"))
+
+    col = SEGMENT_COLOURS[segment % len(SEGMENT_COLOURS)]
+    fig = plt.figure(figsize=(12, 5.2), layout="constrained")
+    gs = fig.add_gridspec(2, 2, width_ratios=[1.7, 1])
+    ax = fig.add_subplot(gs[:, 0], projection="3d")
+    for sec in sections_of(surface):
+        yy = np.linspace(sec.y[0], sec.y[-1], samples)
+        ax.plot(np.full_like(yy, sec.S), 1000 * yy, 1000 * sec(yy), color="0.6", lw=0.8)
+    SS = np.linspace(S_k[0], S_k[-1], samples)
+    curve = spline(SS)
+    ax.plot(SS, 1000 * curve[:, 0], 1000 * curve[:, 1], color=col, lw=1.5)
+    ax.scatter(S_k, 1000 * nodes[:, 0], 1000 * nodes[:, 1], color="k", s=22, depthshade=False)
+    # the profile of this segment at S, t from 0 to 1, as the surface has it
+    tt = np.linspace(0.0, 1.0, 60)
+    prof = surface.local_point(segment, tt, np.full_like(tt, S))
+    ax.plot(np.full_like(tt, S), 1000 * prof[:, 0], 1000 * prof[:, 1], color=col, ls="--", lw=1)
+    ax.scatter([S], [1000 * p[0]], [1000 * p[1]], facecolors="white", edgecolors="k", s=70,
+               linewidths=1.5, depthshade=False)
+    _local_axes_3d(ax)
+    ax.view_init(elev=26, azim=-60)
+    ax.set_title(f"segment {name}: section points at t = {t:.2f} (solid), the longitudinal\n"
+                 f"{surface.longitudinal} spline through them, the point at S = {S:.2f} m (hollow)")
+    for row, (c, lab) in enumerate(((0, "y"), (1, "z"))):
+        a2 = fig.add_subplot(gs[row, 1])
+        a2.plot(SS, 1000 * curve[:, c], color=col)
+        a2.plot(S_k, 1000 * nodes[:, c], "o", color="k", ms=5)
+        a2.plot([S], [1000 * p[c]], "o", mfc="white", mec="k", ms=9, mew=1.5)
+        a2.set(ylabel=f"{lab} (mm)", xlabel="S (m)" if row else None,
+               title=f"{lab}_k(t) against S_k and the spline {lab}(t, S)")
+        a2.grid(alpha=0.3)
+    _render(fig)
+    return {"y": float(p[0]), "z": float(p[1]), "point": np.asarray(p, float), "global": r,
+            "section_points": nodes, "S_sections": S_k, "segment": segment, "t": t, "S": S, "figure": fig}
+
+
+def show_surface(surface, segment="all", resolution=15, view="oblique"):
+    """Segment surfaces and the complete surface (thesis ch. 3.4, Figs 14–17).
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+    segment : int or "all"
+        One segment (0 is I) or the complete surface.
+    resolution : int
+        Grid points across each segment; along the track eight times as many.
+    view : str
+        A name of :data:`switchsurf.course.plotting.SURFACE_VIEWS`, or
+        ``"cross-section with normals"``: the profile at the middle of the
+        sections with its unit normals, in the track frame.
+
+    Returns
+    -------
+    dict
+        ``segments`` (list of int), ``n_points``, ``z_range`` (m, min and
+        max of the drawn grid), ``max_crease`` (rad), ``crease_join``,
+        ``crease_S`` (m), ``grid`` (SurfaceGrid), ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import SEGMENT_COLOURS, plot_surface
+
+    segs = list(range(surface.n_segments)) if segment == "all" else [int(segment)]
+    n_t, n_S = int(resolution), 8 * int(resolution)
+    grid = surface.grid(n_t=n_t, n_S=n_S, segments=segs)
+    angle, join, S_c = surface.max_crease()
+    zr = (float(grid.local[..., 1].min()), float(grid.local[..., 1].max()))
+    names = ", ".join(segment_name(j) for j in segs)
+    print(f"segment{'s' if len(segs) > 1 else ''} {names}: {len(segs)} × {n_t} × {n_S} = "
+          f"{len(segs) * n_t * n_S} points, S from {grid.S[0]:.2f} to {grid.S[-1]:.2f} m")
+    print(f"height z from {1000 * zr[0]:.3f} to {1000 * zr[1]:.3f} mm (track frame)")
+    if join is not None:
+        print(f"largest crease of the complete surface: {1000 * angle:.3f} mrad "
+              f"at join {segment_name(join)}|{segment_name(join + 1)}, S = {S_c:.2f} m")
+    if view == "cross-section with normals":
+        S_mid = 0.5 * (surface.S_sections[0] + surface.S_sections[-1])
+        A = surface.curve.frame(S_mid)
+        fig, ax = plt.subplots(figsize=(11, 4.5), layout="constrained")
+        for j in segs:
+            tt = np.linspace(0, 1, 120)
+            p = surface.local_point(j, tt, S_mid)
+            ax.plot(1000 * p[:, 0], 1000 * p[:, 1], color=SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)],
+                    lw=1.6, label=f"segment {segment_name(j)}")
+            tq = np.linspace(0, 1, max(3, n_t // 2))
+            q = surface.local_point(j, tq, S_mid)
+            n_loc = surface.normal(j, tq, S_mid) @ A      # A^T n: the normal in the track frame
+            ax.quiver(1000 * q[:, 0], 1000 * q[:, 1], n_loc[:, 1], n_loc[:, 2], angles="xy",
+                      scale_units="xy", scale=1 / 6.0, width=0.002, color="k")
+        ax.set(aspect="equal", xlabel="y (mm)", ylabel="z (mm)",
+               title=f"profile at S = {S_mid:.2f} m with unit normals (6 mm long), away from the material")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    else:
+        fig = plot_surface(surface, segments=segs, n_t=n_t, n_S=n_S, view=view)
+    _render(fig)
+    return {"segments": segs, "n_points": len(segs) * n_t * n_S, "z_range": zr, "max_crease": angle,
+            "crease_join": join, "crease_S": S_c, "grid": grid, "figure": fig}
+
+
+def show_spline_choice(curve, sections, profile="cubic", longitudinal="cubic", parameterisation="y-linear"):
+    """Numbers and a picture of one spline choice against cubic / cubic / y-linear.
+
+    Left: crease angle along the joins. Right: the height difference from the
+    reference across the rail at the middle of the widest section gap.
+
+    Returns
+    -------
+    dict
+        Those of :func:`spline_choice_numbers`, and ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import plot_creases
+    from ..surfaces.thesis import SwitchSurface
+
+    ref = SwitchSurface(curve, with_kind(sections, "cubic"))
+    row = spline_choice_numbers(curve, sections, profile, longitudinal, parameterisation, reference=ref)
+    print(CHOICE_HEADER)
+    print(format_choice_row(row))
+    if not row["ok"]:
+        row["figure"] = None
+        return row
+    surf = row["surface"]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 3.8), layout="constrained")
+    plot_creases(surf, ax=a)
+    a.set_title("crease at the joins (grey: sections)", fontsize="medium")
+    gap = int(np.argmax(np.diff(surf.S_sections)))
+    S_mid = float(surf.S_sections[gap:gap + 2].mean())
+    bnd = surf.segment_boundaries(S_mid)
+    bref = ref.segment_boundaries(S_mid)
+    lo, hi = max(bnd.min(), bref.min()), min(bnd.max(), bref.max())
+    yy = np.linspace(lo, hi, 800)
+    dz = surf.height(S_mid, yy) - ref.height(S_mid, yy)
+    b.plot(1000 * yy, 1e6 * dz, color="tab:purple")
+    for y_b in bnd:
+        b.axvline(1000 * y_b, color="0.7", lw=0.8)
+    b.set(xlabel="y (mm)", ylabel="z − z_reference (µm)",
+          title=f"height against cubic / cubic / y-linear at S = {S_mid:.2f} m (grey: joins)")
+    b.grid(alpha=0.3)
+    _render(fig)
+    row["figure"] = fig
+    return row

@@ -1,0 +1,316 @@
+"""Notebook controls for the course: each chapter's view wired to its sliders.
+
+Each ``*_widget`` function returns an :class:`Interactive` (controls with
+``continuous_update=False`` and an output area) whose callback is a plain
+``show_*`` function of :mod:`switchsurf.course.views`, so pytest can call the
+function directly, or set a slider's value and read ``widget.result``,
+without a notebook.
+
+An exception raised in a callback is shown in the widget's output area,
+where a test runner cannot see it; :class:`Interactive` also re-raises it
+(as :class:`WidgetCallbackError`), so a broken callback fails the notebook
+cell that created or moved the widget. :class:`Interactive` catches what a
+callback prints and draws in the kernel and fills the output area itself,
+so headless executors (nbconvert, Voilà, myst-nb) never stall on it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..segments import segment_name
+from .views import (show_node_interpolation, show_profile, show_rotation, show_segments, show_spline_choice,
+                    show_surface, show_track_frame)
+
+__all__ = ["Interactive", "WidgetCallbackError", "slider", "int_slider", "dropdown", "rotation_widget",
+           "track_widget", "profile_widget", "segments_widget", "node_interpolation_widget", "surface_widget",
+           "spline_choice_widget"]
+
+
+class WidgetCallbackError(RuntimeError):
+    """A widget's callback raised; the original exception is the ``__cause__``."""
+
+
+def _vbox():
+    from ipywidgets import VBox
+
+    return VBox
+
+
+class Interactive(_vbox()):
+    """Controls, a callback and an output area: ``ipywidgets.interactive`` without its capture.
+
+    ``Interactive(f, name=control, ...)`` calls ``f(**values)`` once at
+    creation and again whenever a control's value changes. Each control is an
+    ipywidgets value widget (a slider, a dropdown) or ``ipywidgets.fixed``
+    for a constant argument.
+
+    What the callback prints and displays (its figures included) is caught
+    in the kernel and written into the output area as the widget's
+    ``outputs`` state. ``ipywidgets.interactive`` instead renders inside
+    ``with output:``, which asks the front end to capture messages by their
+    ``msg_id``; a headless executor (nbclient, which ``jupyter nbconvert
+    --execute``, Voilà and myst-nb use) imitates that front end by sending a
+    ``comm_msg`` on the shell channel for every captured output, while it
+    waits on the same socket for the cell's ``execute_reply``. That send
+    swallows the socket's wake-up when the reply has just arrived, and the
+    executor then waits forever (nbclient issue 312). Filling ``outputs``
+    directly needs no capture by the front end, so there is nothing to race.
+
+    Attributes
+    ----------
+    result
+        The callback's last return value.
+    controls : dict
+        Argument name -> control widget (``fixed`` arguments left out).
+    out : ipywidgets.Output
+        The output area; ``out.outputs`` holds what the last call printed
+        and displayed, as nbformat output dicts.
+    error : Exception or None
+        The exception of the last call, if it raised.
+
+    Raises
+    ------
+    WidgetCallbackError
+        From the constructor, :meth:`update` or a control's value change when
+        the callback raises; the traceback is also shown in the output area.
+        A broken callback therefore fails the notebook cell that created or
+        moved the widget, under nbval as in a browser.
+    """
+
+    def __init__(self, f, **kwargs):
+        from ipywidgets import Output, ValueWidget, fixed
+
+        controls, constants = {}, {}
+        for name, value in kwargs.items():
+            if isinstance(value, fixed):
+                constants[name] = value.value
+            elif isinstance(value, ValueWidget):
+                controls[name] = value
+            else:
+                raise TypeError(f"Interactive: argument {name!r} is {type(value).__name__}; pass a control "
+                                "widget (slider, dropdown) or ipywidgets.fixed(value) for a constant")
+        out = Output()
+        super().__init__(children=[*controls.values(), out])
+        self.add_class("widget-interact")
+        self.f, self.out, self.result, self.error = f, out, None, None
+        self._controls, self._constants = controls, constants
+        for control in controls.values():
+            control.observe(self._on_change, names="value")
+        self.update()
+
+    @property
+    def controls(self):
+        """dict of argument name -> control widget (``fixed`` arguments left out)."""
+        return dict(self._controls)
+
+    @property
+    def kwargs(self):
+        """The arguments of the next call: constants and the controls' current values."""
+        return {**self._constants, **{name: w.value for name, w in self._controls.items()}}
+
+    @property
+    def stdout(self):
+        """What the last call printed to standard output (str)."""
+        return "".join(o.get("text", "") for o in self.out.outputs
+                       if o.get("output_type") == "stream" and o.get("name") == "stdout")
+
+    def _on_change(self, change):
+        self.update()
+
+    def update(self, *args):
+        """Call the callback with the current values and show what it printed and drew."""
+        self.error = None
+        with _Capture() as capture:
+            try:
+                result = self.f(**self.kwargs)
+            except Exception as exc:  # shown in the output area, then re-raised
+                self.error = exc
+        self.out.outputs = tuple(capture.outputs(self.error))
+        if self.error is not None:
+            raise WidgetCallbackError(f"the widget's callback failed: {self.error!r}") from self.error
+        self.result = result
+        return result
+
+    def set(self, **values):
+        """Set controls by argument name (each triggers the callback); returns ``result``."""
+        unknown = sorted(set(values) - set(self._controls))
+        if unknown:
+            raise KeyError(f"no control named {', '.join(map(repr, unknown))}; "
+                           f"the controls are {', '.join(map(repr, self._controls))}")
+        for name, value in values.items():
+            self._controls[name].value = value
+        return self.result
+
+
+class _Capture:
+    """Catch stdout, stderr and rich displays in the kernel, as nbformat output dicts.
+
+    IPython's ``capture_output`` swaps ``sys.stdout``/``sys.stderr`` and the
+    shell's display publisher (so a figure shown by the inline backend is
+    caught too); outside IPython only the streams are caught.
+    """
+
+    def __enter__(self):
+        from IPython.utils.capture import capture_output
+
+        self._cm = capture_output(stdout=True, stderr=True, display=True)
+        self._captured = self._cm.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        self._cm.__exit__(*exc)
+        return False
+
+    def outputs(self, error=None):
+        import base64
+
+        out = []
+        for name, text in (("stdout", self._captured.stdout), ("stderr", self._captured.stderr)):
+            if text:
+                out.append({"output_type": "stream", "name": name, "text": text})
+        for rich in self._captured.outputs:
+            data = {mime: base64.b64encode(v).decode("ascii") if isinstance(v, bytes) else v
+                    for mime, v in rich.data.items()}
+            out.append({"output_type": "display_data", "data": data, "metadata": rich.metadata or {}})
+        if error is not None:
+            out.append(_error_output(error))
+        return out
+
+
+def _error_output(error):
+    """An nbformat ``error`` output for ``error``, formatted as IPython shows tracebacks."""
+    import traceback
+
+    from IPython import get_ipython
+
+    shell = get_ipython()
+    if shell is not None:
+        lines = shell.InteractiveTB.structured_traceback(type(error), error, error.__traceback__)
+    else:
+        lines = traceback.format_exception(type(error), error, error.__traceback__)
+    return {"output_type": "error", "ename": type(error).__name__, "evalue": str(error),
+            "traceback": list(lines)}
+
+
+def slider(value, lo, hi, step, description, readout_format=".3f"):
+    """A FloatSlider that updates only on release (``continuous_update=False``)."""
+    from ipywidgets import FloatSlider
+
+    return FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
+                       continuous_update=False, readout_format=readout_format)
+
+
+def rotation_widget(phi=0.3, theta=0.1, psi=0.6):
+    """Sliders φ, θ, ψ (rad) moving frame 2 (thesis Fig. 7)."""
+    return Interactive(
+        show_rotation,
+        phi=slider(phi, -np.pi, np.pi, 0.01, "φ"),
+        theta=slider(theta, -np.pi / 2, np.pi / 2, 0.01, "θ"),
+        psi=slider(psi, -np.pi, np.pi, 0.01, "ψ"),
+        point=_fixed((0.6, 0.4, 0.3)),
+        origin=_fixed((0.5, 0.2, 0.1)),
+    )
+
+
+def _fixed(value):
+    from ipywidgets import fixed
+
+    return fixed(value)
+
+
+def track_widget(track, curve="center", S=None):
+    """A slider for S moving the track frame along ``track[curve]``."""
+    lo, hi = track[curve].S_range
+    return Interactive(
+        show_track_frame,
+        track=_fixed(track),
+        S=slider((lo + hi) / 2 if S is None else S, lo, hi, 0.1, "S"),
+        curve=_fixed(curve),
+    )
+
+
+def int_slider(value, lo, hi, description, step=1):
+    """An IntSlider that updates only on release (``continuous_update=False``)."""
+    from ipywidgets import IntSlider
+
+    return IntSlider(value=value, min=lo, max=hi, step=step, description=description,
+                     continuous_update=False)
+
+
+def dropdown(options, value, description):
+    """A Dropdown; ``options`` as for ipywidgets (values, or (label, value) pairs)."""
+    from ipywidgets import Dropdown
+
+    return Dropdown(options=options, value=value, description=description)
+
+
+def profile_widget(sections, section=0, kind="cubic"):
+    """A slider for the section and a dropdown for the spline kind (thesis Figs 2, 8–10)."""
+    from ..splines import SPLINE_KINDS
+
+    return Interactive(
+        show_profile,
+        sections=_fixed(list(sections)),
+        section=int_slider(section, 0, len(sections) - 1, "section"),
+        kind=dropdown(list(SPLINE_KINDS), kind, "spline"),
+        samples=_fixed(1500),
+    )
+
+
+def segments_widget(sections, section=3, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
+                    spline="cubic"):
+    """Controls for the section, the noise and the suppression thresholds (thesis Fig. 11)."""
+    return Interactive(
+        show_segments,
+        sections=_fixed(list(sections)),
+        section=int_slider(section, 0, len(sections) - 1, "section"),
+        noise_um=slider(noise_um, 0.0, 20.0, 0.5, "noise (µm)", ".1f"),
+        min_width_mm=slider(min_width_mm, 0.0, 6.0, 0.25, "min width (mm)", ".2f"),
+        curvature_threshold=slider(curvature_threshold, 0.0, 10.0, 0.5, "min |κ| (1/m)", ".1f"),
+        spline=dropdown(["cubic", "smoothing"], spline, "spline"),
+        lam=_fixed(1e-8),
+        seed=_fixed(0),
+        samples=_fixed(3000),
+    )
+
+
+def node_interpolation_widget(surface, segment=0, t=0.5, S=12.0):
+    """Sliders ``t`` and ``S`` and a segment choice for the node interpolation (thesis Fig. 13)."""
+    lo, hi = float(surface.S_sections[0]), float(surface.S_sections[-1])
+    return Interactive(
+        show_node_interpolation,
+        surface=_fixed(surface),
+        segment=dropdown([(segment_name(j), j) for j in range(surface.n_segments)], segment, "segment"),
+        t=slider(t, 0.0, 1.0, 0.01, "t", ".2f"),
+        S=slider(S, lo, hi, 0.05, "S", ".2f"),
+        samples=_fixed(300),
+    )
+
+
+def surface_widget(surface, segment="all", resolution=15, view="oblique"):
+    """Controls for the segment, the resolution and the view (thesis Figs 14–17)."""
+    from .plotting import SURFACE_VIEWS
+
+    options = [(f"segment {segment_name(j)}", j) for j in range(surface.n_segments)] + [("complete surface", "all")]
+    return Interactive(
+        show_surface,
+        surface=_fixed(surface),
+        segment=dropdown(options, segment, "show"),
+        resolution=int_slider(resolution, 4, 40, "resolution"),
+        view=dropdown(list(SURFACE_VIEWS) + ["cross-section with normals"], view, "view"),
+    )
+
+
+def spline_choice_widget(curve, sections, profile="cubic", longitudinal="pchip", parameterisation="y-linear"):
+    """Dropdowns for the profile kind, the longitudinal kind and the parameterisation."""
+    from ..splines import SPLINE_KINDS
+
+    return Interactive(
+        show_spline_choice,
+        curve=_fixed(curve),
+        sections=_fixed(list(sections)),
+        profile=dropdown(list(SPLINE_KINDS), profile, "profile"),
+        longitudinal=dropdown(list(SPLINE_KINDS), longitudinal, "longitudinal"),
+        parameterisation=dropdown(["y-linear", "arc-length"], parameterisation, "t placed"),
+    )

@@ -1,0 +1,207 @@
+"""SIMPACK rail and wheel profiles (``.prr``, ``.prw``): reading and writing.
+
+``.prr`` / ``.prw`` — SIMPACK rail / wheel profile. ``!`` comments,
+``header.begin … header.end`` (``version``, ``type`` 0 rail, 1 wheel) and
+``spline.begin … spline.end`` with ``key = value`` lines and a
+``point.begin … point.end`` block of two columns ``y z`` (a third, a spline
+weight, may follow). The keys that change the points are applied in
+SIMPACK's order: ``shift.y``/``shift.z`` (added, file units),
+``rotate`` (about the x axis, angle in ``units.ang.f`` units per radian:
+``y' = y cos a − z sin a``, ``z' = y sin a + z cos a``),
+``bound.y.min/max`` (points outside are removed; ignored when min >= max),
+``bound.z.min/max`` (z clipped to the interval; ignored when min >= max),
+``mirror.y``/``mirror.z`` (sign change), ``units.len.f`` (file length units
+per metre: mm = 1000 · value / units.len.f), and ``inversion`` (1 reverses the
+point order). ``point.dist.min`` is recorded but not applied: close points are
+handled, and reported, by the slice cleaning in :func:`switchsurf.io.slcs.read_slices`.
+SIMPACK's z points into the rail (downwards), as CONTACT's does.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+
+from ..errors import DataFormatError
+from ._text import ProfileData, _fmt, _read_lines, _to_float
+
+__all__ = ["read_prr", "write_prr"]
+
+
+_PRR_KEYS_FLOAT = ("approx.smooth", "point.dist.min", "shift.y", "shift.z", "rotate",
+                   "bound.y.min", "bound.y.max", "bound.z.min", "bound.z.max",
+                   "units.len.f", "units.ang.f")
+
+
+def read_prr(path, *, mirror_y=False, mirror_z=False):
+    """Read a SIMPACK ``.prr`` (rail) or ``.prw`` (wheel) profile.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    mirror_y, mirror_z : bool
+        Mirror in addition to what the file asks (a request and a file
+        ``mirror.y = 1`` cancel, as in SIMPACK).
+
+    Returns
+    -------
+    ProfileData
+        Points in mm, CONTACT frame (y right, z down), in file order after
+        ``inversion``; ``header`` holds every key read: those of the header
+        block as ``header.version``, ``header.type``, those of the spline block
+        as written (``comment``, ``units.len.f``, ``mirror.y``, ...).
+
+    Raises
+    ------
+    DataFormatError
+        Missing file, bad nesting of blocks, a point line that is not two or
+        three numbers, no points, a non-positive ``units.len.f``, or
+        ``type`` not matching the extension.
+    """
+    path = os.fspath(path)
+    lines = _read_lines(path, "SIMPACK profile file")
+    header = {}
+    block = []  # stack of open blocks
+    pts, wts, lns = [], [], []
+    for ln, raw in enumerate(lines, start=1):
+        text = raw.split("!", 1)[0].strip()
+        if not text:
+            continue
+        if text.endswith((".begin", ".end")) and "=" not in text:
+            name, _, kind = text.rpartition(".")
+            if kind == "begin":
+                allowed = {"header": [], "spline": [], "point": ["spline"]}
+                if name not in allowed or block != allowed[name]:
+                    raise DataFormatError(f"unexpected '{text}' (open blocks: {block or 'none'})",
+                                          file=path, line=ln,
+                                          fix="blocks are header, spline, and point inside spline")
+                block.append(name)
+            else:
+                if not block or block[-1] != name:
+                    raise DataFormatError(f"'{text}' does not close an open '{name}' block",
+                                          file=path, line=ln)
+                block.pop()
+            continue
+        if block == ["spline", "point"]:
+            try:
+                vals = [_to_float(t) for t in text.replace(",", " ").split()]
+            except ValueError:
+                raise DataFormatError(f"point line is not numbers: {raw.strip()!r}", file=path, line=ln,
+                                      fix="give y z [weight] per line") from None
+            if len(vals) not in (2, 3):
+                raise DataFormatError(f"point line has {len(vals)} values, expected 2 (y z) or 3 (y z weight)",
+                                      file=path, line=ln)
+            pts.append(vals[:2])
+            wts.append(vals[2] if len(vals) == 3 else math.nan)
+            lns.append(ln)
+            continue
+        if "=" in text and block in (["header"], ["spline"]):
+            key, _, value = (p.strip() for p in text.partition("="))
+            if block == ["header"]:
+                key = "header." + key   # the spline block has its own 'type'
+            if value[:1] in "'\"":
+                header[key] = value.strip("'\"")
+            else:
+                try:
+                    header[key] = _to_float(value.split()[0])
+                except (ValueError, IndexError):
+                    header[key] = value
+            continue
+        raise DataFormatError(f"unexpected line {raw.strip()!r}", file=path, line=ln,
+                              fix="SIMPACK profiles hold header/spline blocks with key = value lines")
+    if block:
+        raise DataFormatError(f"file ends inside the '{block[-1]}' block", file=path, line=len(lines),
+                              fix="close every .begin with its .end")
+    if not pts:
+        raise DataFormatError("no points (point.begin ... point.end is missing or empty)", file=path)
+    ext = os.path.splitext(path)[1].lower()
+    ptype = header.get("header.type")
+    if ext in (".prr", ".prw") and isinstance(ptype, float):
+        want = 0 if ext == ".prr" else 1
+        if int(ptype) != want:
+            raise DataFormatError(f"header type = {int(ptype)} but a {ext} file must have type = {want}",
+                                  file=path, fix="0 is a rail profile (.prr), 1 a wheel profile (.prw)")
+    p = np.array(pts, dtype=float)
+    y, z = p[:, 0].copy(), p[:, 1].copy()
+    w = np.array(wts)
+    lns = np.array(lns)
+
+    def num(key, default):
+        v = header.get(key, default)
+        if not isinstance(v, float):
+            raise DataFormatError(f"{key} = {v!r} is not a number", file=path)
+        return v
+
+    y += num("shift.y", 0.0)
+    z += num("shift.z", 0.0)
+    ang_f = num("units.ang.f", 1.0)
+    a = num("rotate", 0.0) / ang_f
+    if a != 0.0:
+        y, z = y * math.cos(a) - z * math.sin(a), y * math.sin(a) + z * math.cos(a)
+    ymin, ymax = num("bound.y.min", 1.0), num("bound.y.max", 0.0)
+    if ymin < ymax:
+        keep = (y >= ymin) & (y <= ymax)
+        y, z, w, lns = y[keep], z[keep], w[keep], lns[keep]
+    zmin, zmax = num("bound.z.min", 1.0), num("bound.z.max", 0.0)
+    if zmin < zmax:
+        z = np.clip(z, zmin, zmax)
+    if (int(num("mirror.y", 0.0)) == 1) != bool(mirror_y):
+        y = -y
+    if (int(num("mirror.z", 0.0)) == 1) != bool(mirror_z):
+        z = -z
+    len_f = num("units.len.f", 1.0)
+    if not (len_f > 0 and math.isfinite(len_f)):
+        raise DataFormatError(f"units.len.f = {len_f!r} must be a positive number (file units per metre)",
+                              file=path, fix="1000 for a file in mm, 1 for metres")
+    scale = 1000.0 / len_f
+    y, z = y * scale, z * scale
+    if int(num("inversion", 0.0)) == 1:
+        y, z, w, lns = y[::-1], z[::-1], w[::-1], lns[::-1]
+    if y.size == 0:
+        raise DataFormatError("no points left inside bound.y.min ... bound.y.max", file=path)
+    weights = None if np.all(np.isnan(w)) else w
+    return ProfileData(y=y, z=z, lines=lns, path=path, header=header, weights=weights, scale=scale)
+
+
+def write_prr(path, y, z, *, comment="", wheel=None, units_len_f=1000.0, weights=None):
+    """Write a SIMPACK profile that :func:`read_prr` reads back exactly.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Output file; ``.prw`` writes a wheel (type 1), anything else a rail.
+    y, z : array_like, shape (n,)
+        Points in mm, CONTACT frame (y right, z down).
+    comment : str
+        Written as the ``comment`` key (single quotes are replaced).
+    wheel : bool, optional
+        Overrides the type taken from the extension.
+    units_len_f : float
+        File length units per metre; points are written as
+        ``value = y * units_len_f / 1000`` (1000: the file is in mm, exact).
+    weights : array_like, shape (n,), optional
+        Third column.
+    """
+    path = os.fspath(path)
+    y = np.asarray(y, dtype=float)
+    z = np.asarray(z, dtype=float)
+    if y.shape != z.shape or y.ndim != 1:
+        raise DataFormatError(f"y and z must be 1-d of equal length, got {y.shape} and {z.shape}", file=path)
+    if wheel is None:
+        wheel = os.path.splitext(path)[1].lower() == ".prw"
+    f = units_len_f / 1000.0
+    out = ["header.begin", "  version  = 1", f"  type     = {1 if wheel else 0}", "header.end",
+           "spline.begin", "  approx.smooth = 0.0",
+           "  comment       = '" + str(comment).replace("'", "`") + "'",
+           f"  units.len.f   = {_fmt(units_len_f)}", "  units.ang.f   = 1.0", "  point.begin"]
+    for i in range(y.size):
+        row = f"    {_fmt(y[i] * f if f != 1 else y[i])}  {_fmt(z[i] * f if f != 1 else z[i])}"
+        if weights is not None:
+            row += f"  {_fmt(weights[i])}"
+        out.append(row)
+    out += ["  point.end", "spline.end", ""]
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write("\n".join(out))

@@ -1,0 +1,448 @@
+"""CONTACT slices files (``.slcs``): the raw file, and the slice set it describes.
+
+``.slcs`` — a slices file (CONTACT). After ``%`` or ``!`` comment lines and
+blank lines, positional records, each a line of numbers that may be followed
+by free text::
+
+    U_OFFSET U_SCALE          u in mm = U_SCALE * (U_OFFSET + U_SLC)
+    NSLC                      number of slices
+    NFEAT NKINK NACCEL        features per slice, kinks, accelerations
+    U_INTPOL                  1 interpolate, 2 approximate (in u)
+    U_SLC 'profile-file'      NSLC lines
+    P_KINK(1..NKINK)          only when NKINK > 0
+    P_ACCEL(1..NACCEL)        only when NACCEL > 0
+    U_SLC S_F(1..NFEAT)       NSLC lines, only when NFEAT > 1
+
+Older files name the same records S_OFFSET, S_SCALE, S_SLC, S_INTPOL; the
+reader accepts both and remembers which, so that the writer gives them back.
+``S_F`` are feature positions in mm of summed chord length along the slice
+from its first point; a negative value marks a feature (and the part it
+bounds) as absent in that slice; a large last value (999) means "to the end of
+the profile". Profile file names are relative to the folder of the slices file.
+
+:func:`read_slcs` / :func:`write_slcs` read and write the file as it is
+(:class:`SlicesFile`, positions in mm); :func:`read_slices` /
+:func:`write_slices` go between a slices file with its profile files and a
+:class:`~switchsurf.surfaces.parts.SliceSet` in switchsurf's track frame
+(metres, y to the left, z up), converting and cleaning in this one place.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import DataFormatError, ProfileError, SurfaceError, SwitchSurfWarning
+from ..surfaces.parts import PartsSurface, SliceSet
+from ._text import _COMMENT, _fmt, _leading_numbers, _read_lines, _to_float
+from .clean import clean_profile
+from .profile_files import read_profile
+from .simpack import write_prr
+
+__all__ = ["SlicesFile", "read_slcs", "write_slcs", "read_slices", "write_slices", "surface_from_slices"]
+
+
+@dataclass(frozen=True)
+class SlicesFile:
+    """The contents of a ``.slcs`` file, positions already in mm.
+
+    Attributes
+    ----------
+    u : ndarray, shape (nslc,)
+        Slice positions in mm, ``u_scale * (u_offset + u_slc)``.
+    u_slc : ndarray, shape (nslc,)
+        Slice positions as written in the file (user units).
+    files : tuple of str
+        Profile file names as written (relative to the slices file's folder).
+    features : ndarray, shape (nslc, nfeat), or None
+        Feature positions ``S_F`` in mm of arc length; negative = absent.
+        None when ``nfeat <= 1`` (one part over the whole profile).
+    u_offset, u_scale : float
+        Offset (user units) and scale (mm per user unit).
+    u_intpol : int
+        1 interpolate, 2 approximate in the longitudinal direction.
+    kinks, accels : tuple of int
+        Part numbers P (1-based) with a kink / an acceleration to part P+1.
+    style : str
+        ``"U"`` (current keywords) or ``"S"`` (older S_OFFSET... files).
+    path : str or None
+        The file read.
+    slice_lines, feature_lines : tuple of int
+        1-based line of each slice's file record and feature record.
+    """
+
+    u: np.ndarray
+    u_slc: np.ndarray
+    files: tuple
+    features: np.ndarray | None
+    u_offset: float = 0.0
+    u_scale: float = 1.0
+    u_intpol: int = 1
+    kinks: tuple = ()
+    accels: tuple = ()
+    style: str = "U"
+    path: str | None = None
+    slice_lines: tuple = ()
+    feature_lines: tuple = ()
+
+    @property
+    def n_slices(self):
+        """Number of slices."""
+        return int(self.u.size)
+
+    @property
+    def n_features(self):
+        """Number of features per slice (2 when the file gives none: start and end)."""
+        return 2 if self.features is None else int(self.features.shape[1])
+
+    def profile_path(self, k):
+        """Full path of the profile file of slice ``k`` (0-based)."""
+        base = os.path.dirname(self.path) if self.path else ""
+        return os.path.join(base, self.files[k])
+
+
+def _records(lines):
+    """(line number, text) of every non-comment, non-blank line."""
+    for ln, raw in enumerate(lines, start=1):
+        text = raw.strip()
+        if not text or text[0] in _COMMENT:
+            continue
+        yield ln, text
+
+
+def _parse_name(text):
+    """Profile file name after the position on a slice line, quoted or not."""
+    m = re.match(r"^\S+\s+(['\"])(.*?)\1", text)
+    if m:
+        return m.group(2)
+    parts = text.split()
+    # an unquoted name must look like a file name, so that trailing keyword
+    # text such as "U_INTPOL (1=intpol)" is not taken for one
+    if len(parts) >= 2 and ("." in parts[1] or "/" in parts[1]) and not parts[1].startswith("("):
+        try:
+            _to_float(parts[1])
+        except ValueError:
+            return parts[1]
+    return None
+
+
+def read_slcs(path):
+    """Read a CONTACT slices file (``U_*`` or older ``S_*`` keywords).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.slcs`` file.
+
+    Returns
+    -------
+    SlicesFile
+        Positions in mm, file names as written, feature positions in mm.
+
+    Raises
+    ------
+    DataFormatError
+        Missing file; a record with too few numbers; counts that do not match
+        the lines (too few or too many slice or feature records); a feature
+        record whose position differs from its slice line; slice positions not
+        strictly increasing; ``U_INTPOL`` not 1 or 2; kink or acceleration
+        numbers out of range. Each names the file and line.
+    """
+    path = os.fspath(path)
+    lines = _read_lines(path, "slices file")
+    recs = list(_records(lines))
+    style = "S" if any("S_OFFSET" in raw or "S_SLC" in raw for raw in lines) and not any(
+        "U_OFFSET" in raw for raw in lines) else "U"
+    pos = 0
+
+    def take(what, n_min, ints=False):
+        nonlocal pos
+        if pos >= len(recs):
+            raise DataFormatError(f"file ends where {what} was expected", file=path, line=len(lines),
+                                  fix="compare the counts NSLC, NFEAT, NKINK, NACCEL with the records")
+        ln, text = recs[pos]
+        vals = _leading_numbers(text)
+        if len(vals) < n_min:
+            raise DataFormatError(f"expected {what} ({n_min} number(s)), got {text!r}", file=path, line=ln)
+        if ints and any(v != int(v) for v in vals[:n_min]):
+            raise DataFormatError(f"{what} must be whole numbers, got {text!r}", file=path, line=ln)
+        pos += 1
+        return ln, text, vals
+
+    p = style + "_"
+    _, _, v = take(f"{p}OFFSET {p}SCALE", 2)
+    u_offset, u_scale = v[0], v[1]
+    if not (u_scale > 0 and math.isfinite(u_scale)):
+        raise DataFormatError(f"{p}SCALE = {u_scale!r} must be positive (mm per user unit)",
+                              file=path, line=recs[pos - 1][0])
+    ln, _, v = take("NSLC", 1, ints=True)
+    nslc = int(v[0])
+    if nslc < 1:
+        raise DataFormatError(f"NSLC = {nslc} must be at least 1", file=path, line=ln)
+    ln, _, v = take("NFEAT NKINK NACCEL", 1, ints=True)
+    nfeat = int(v[0])
+    nkink = int(v[1]) if len(v) > 1 and nfeat > 1 else 0
+    naccel = int(v[2]) if len(v) > 2 and nfeat > 1 else 0
+    if nfeat > 1 and not (0 <= nkink <= nfeat - 2 and 0 <= naccel <= nfeat - 2):
+        raise DataFormatError(f"NKINK = {nkink}, NACCEL = {naccel} must lie in 0..NFEAT-2 = {nfeat - 2}",
+                              file=path, line=ln)
+    u_intpol = 1
+    if pos < len(recs) and _parse_name(recs[pos][1]) is None:
+        ln, _, v = take(f"{p}INTPOL", 1, ints=True)
+        u_intpol = int(v[0])
+        if u_intpol not in (1, 2):
+            raise DataFormatError(f"{p}INTPOL = {u_intpol} must be 1 (interpolate) or 2 (approximate)",
+                                  file=path, line=ln)
+    u_slc, files, slice_lines = [], [], []
+    for k in range(nslc):
+        if pos >= len(recs):
+            raise DataFormatError(f"NSLC = {nslc} but the file ends after {k} slice record(s)",
+                                  file=path, line=len(lines), section=k,
+                                  fix="make NSLC equal to the number of 'position file' lines")
+        ln, text = recs[pos]
+        name = _parse_name(text)
+        vals = _leading_numbers(text)
+        if name is None or not vals:
+            raise DataFormatError(f"NSLC = {nslc} but slice record {k + 1} is {text!r}, "
+                                  "not 'position profile-file'", file=path, line=ln, section=k,
+                                  fix="make NSLC equal to the number of 'position file' lines")
+        pos += 1
+        u_slc.append(vals[0])
+        files.append(name)
+        slice_lines.append(ln)
+    u_slc = np.array(u_slc)
+    u = u_scale * (u_offset + u_slc)
+    du = np.diff(u)
+    if np.any(du <= 0):
+        k = int(np.argmax(du <= 0))
+        raise DataFormatError(f"slice positions must increase strictly; slice {k + 1} at u = {u[k + 1]:.6g} mm "
+                              f"does not exceed slice {k} at u = {u[k]:.6g} mm",
+                              file=path, line=slice_lines[k + 1], section=k + 1, S=u[k + 1] / 1000,
+                              fix="sort the slices by position and remove duplicates")
+    kinks, accels = (), ()
+    for count, what in ((nkink, "P_KINK"), (naccel, "P_ACCEL")):
+        if count:
+            ln, _, v = take(what, count, ints=True)
+            vals = tuple(int(x) for x in v[:count])
+            if any(not (1 <= x <= nfeat - 2) for x in vals):
+                raise DataFormatError(f"{what} values {vals} must lie in 1..NFEAT-2 = {nfeat - 2}",
+                                      file=path, line=ln)
+            if what == "P_KINK":
+                kinks = vals
+            else:
+                accels = vals
+    features, feature_lines = None, ()
+    if nfeat > 1:
+        feats, flines = [], []
+        for k in range(nslc):
+            if pos >= len(recs):
+                raise DataFormatError(f"NSLC = {nslc} but the file ends after {k} feature record(s)",
+                                      file=path, line=len(lines), section=k,
+                                      fix="give one 'position S_F(1..NFEAT)' line per slice")
+            ln, text = recs[pos]
+            vals = _leading_numbers(text)
+            if "'" in text or '"' in text:
+                raise DataFormatError(f"NSLC = {nslc} but there are more 'position file' records "
+                                      f"({text!r})", file=path, line=ln,
+                                      fix="make NSLC equal to the number of 'position file' lines")
+            if len(vals) != nfeat + 1:
+                raise DataFormatError(f"feature record of slice {k} has {len(vals) - 1} feature value(s), "
+                                      f"NFEAT = {nfeat}", file=path, line=ln, section=k,
+                                      fix="give the slice position and NFEAT feature positions")
+            uk = u_scale * (u_offset + vals[0])
+            if abs(uk - u[k]) >= 1e-3:
+                raise DataFormatError(f"feature record at u = {uk:.6g} mm but slice {k} is at u = {u[k]:.6g} mm",
+                                      file=path, line=ln, section=k, S=u[k] / 1000,
+                                      fix="feature records follow the slice order, one per slice")
+            feats.append(vals[1:])
+            flines.append(ln)
+            pos += 1
+        features = np.array(feats, dtype=float)
+        feature_lines = tuple(flines)
+    if pos < len(recs):
+        ln, text = recs[pos]
+        raise DataFormatError(f"unexpected record {text!r} after the last expected one "
+                              f"(NSLC = {nslc}, NFEAT = {nfeat})", file=path, line=ln,
+                              fix="make NSLC / NFEAT match the records, or comment the line out with %")
+    return SlicesFile(u=u, u_slc=u_slc, files=tuple(files), features=features, u_offset=u_offset,
+                      u_scale=u_scale, u_intpol=u_intpol, kinks=kinks, accels=accels, style=style,
+                      path=path, slice_lines=tuple(slice_lines), feature_lines=feature_lines)
+
+
+def write_slcs(path, slices, *, comment="slices written by switchsurf"):
+    """Write a :class:`SlicesFile` so that :func:`read_slcs` gives it back.
+
+    Positions are written in the file's own user units (``u_slc``), with its
+    offset, scale and keyword style; file names are written as given.
+    """
+    path = os.fspath(path)
+    p = slices.style + "_"
+    unit = "mm" if slices.u_scale == 1 else ("m" if slices.u_scale == 1000 else "usr")
+    out = [f"% {comment}", "",
+           f"  {_fmt(slices.u_offset)}  {_fmt(slices.u_scale)}   {p}OFFSET [usr], {p}SCALE [mm/usr],  usr = {unit}",
+           f"  {slices.n_slices}             NSLC",
+           f"  {slices.n_features if slices.features is not None else 1}  {len(slices.kinks)}  "
+           f"{len(slices.accels)}       NFEAT, NKINK, NACCEL",
+           f"  {slices.u_intpol}             {p}INTPOL (1=intpol, 2=approx)", "",
+           f"%  - slice positions {p}SLC [usr] and filenames RFNAME per slice", ""]
+    for k in range(slices.n_slices):
+        name = slices.files[k].replace("'", "")
+        out.append(f"  {_fmt(slices.u_slc[k])}   '{name}'")
+    out.append("")
+    if slices.kinks:
+        out.append("  " + "  ".join(str(x) for x in slices.kinks) + "    P_KINK(ik)")
+    if slices.accels:
+        out.append("  " + "  ".join(str(x) for x in slices.accels) + "    P_ACCEL(ia)")
+    if slices.features is not None:
+        out += ["", f"%  - S_F positions per slice:  {p}SLC [usr]  S_F [mm], F = 1 .. NFEAT", ""]
+        for k in range(slices.n_slices):
+            out.append(f"  {_fmt(slices.u_slc[k])}   " + "  ".join(_fmt(x) for x in slices.features[k]))
+    out.append("")
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write("\n".join(out))
+
+
+def read_slices(path, side="right", profile_scale=None):
+    """Read a CONTACT slices file and its profiles into a :class:`SliceSet`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.slcs`` file; profile files are looked up relative to its folder.
+    side : {"right", "left"}
+        The rail the file describes (a left rail is read as the mirror image of
+        the right-rail data, see :mod:`switchsurf.surfaces.parts.slices`).
+    profile_scale : float, optional
+        mm per unit of plain-text profiles (1000: metres); default: guessed
+        per file (metres when every coordinate lies within ±1).
+
+    Returns
+    -------
+    SliceSet
+        In switchsurf's track frame (metres); ``S = u/1000``.
+
+    Raises
+    ------
+    DataFormatError
+        Anything :func:`read_slcs` refuses; a missing or
+        unreadable profile file (naming the slices file, line and slice).
+    ProfileError
+        A profile or feature record that fails the checks of
+        :func:`~switchsurf.io.clean.clean_profile` or :meth:`SliceSet.from_arrays`.
+
+    Warns
+    -----
+    SwitchSurfWarning
+        Once, listing every repair and every unit guess.
+    """
+    if side not in ("right", "left"):
+        raise ProfileError(f"side = {side!r} must be 'right' or 'left'")
+    path = os.fspath(path)
+    sf = read_slcs(path)
+    profiles, files, repairs, guessed = [], [], [], []
+    for k in range(sf.n_slices):
+        ppath = sf.profile_path(k)
+        if not os.path.isfile(ppath):
+            raise DataFormatError(f"profile file {sf.files[k]!r} of slice {k} not found (looked for {ppath})",
+                                  file=path, line=sf.slice_lines[k], section=k, S=sf.u[k] / 1000,
+                                  fix="check the name, and that it is relative to the slices file's folder")
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", SwitchSurfWarning)
+                prof = read_profile(ppath, scale=profile_scale, warn=False)
+        except DataFormatError as exc:
+            raise DataFormatError(f"profile of slice {k} (line {sf.slice_lines[k]} of {path}): {exc.what}",
+                                  file=exc.file, line=exc.line, section=k, S=sf.u[k] / 1000,
+                                  fix=exc.fix) from None
+        ext = os.path.splitext(ppath)[1].lower()
+        if profile_scale is None and ext not in (".prr", ".prw", ".ban", ".whl") and prof.scale == 1000.0:
+            guessed.append(sf.files[k])
+        yc, zc, _, rep = clean_profile(prof.y, prof.z, prof.lines, path=ppath, section=k)
+        repairs += [f"slice {k} ({sf.files[k]}): {r}" for r in rep]
+        sy = -1.0 if side == "right" else 1.0
+        profiles.append(np.stack([sy * yc / 1000.0, -zc / 1000.0], axis=1))
+        files.append(ppath)
+    if guessed:
+        repairs.insert(0, f"{len(guessed)} plain-text profile(s) without unit had every coordinate within ±1 "
+                          f"and were read as metres ({guessed[0]}"
+                          + (f" ... {guessed[-1]})" if len(guessed) > 1 else ")")
+                          + "; pass profile_scale= to override")
+    feats = None if sf.features is None else np.where(sf.features < 0, np.nan, sf.features / 1000.0)
+    out = SliceSet.from_arrays(sf.u / 1000.0, profiles, feats, side=side, u_intpol=sf.u_intpol, path=path,
+                               files=files, lines=sf.slice_lines, feature_lines=sf.feature_lines,
+                               repairs=repairs, source=sf, kinks=sf.kinks, accels=sf.accels)
+    if repairs:
+        warnings.warn(f"{path}: " + "; ".join(repairs), SwitchSurfWarning, stacklevel=2)
+    return out
+
+
+def write_slices(path, slices, *, folder=None, comment="slices written by switchsurf"):
+    """Write a :class:`~switchsurf.surfaces.parts.SliceSet` as a ``.slcs`` file plus one SIMPACK ``.prr`` per slice.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.slcs`` file.
+    folder : str, optional
+        Sub-folder (relative to the slices file) for the profiles;
+        default: the slices file's name without extension.
+
+    Positions are written in mm; features in mm with ``-1`` for absent.
+    Reading the result with :func:`read_slices` gives this set back to
+    within the printed precision (shortest round-trip text, so exactly).
+    """
+    path = os.fspath(path)
+    base = os.path.dirname(path)
+    folder = folder or os.path.splitext(os.path.basename(path))[0]
+    os.makedirs(os.path.join(base, folder), exist_ok=True)
+    names = []
+    for k in range(slices.n_slices):
+        name = f"{folder}/slice_{k + 1:03d}.prr"
+        pc = slices.contact_points(k)
+        write_prr(os.path.join(base, name), pc[:, 0], pc[:, 1],
+                          comment=f"slice {k + 1} at u = {slices.S[k] * 1000:.6g} mm")
+        names.append(name)
+    feats = np.where(np.isnan(slices.features), -1.0, slices.features * 1000.0)
+    u = slices.S * 1000.0
+    sf = SlicesFile(u=u, u_slc=u, files=tuple(names), features=feats, u_intpol=slices.u_intpol,
+                    kinks=slices.kinks, accels=slices.accels, path=path)
+    write_slcs(path, sf, comment=comment)
+
+
+def surface_from_slices(path_or_set, curve=None, side="right", longitudinal=None, **options):
+    """A parts-mode surface from a ``.slcs`` file or a :class:`SliceSet`; also ``SwitchSurface.from_slices``.
+
+    Returns a :class:`~switchsurf.surfaces.parts.PartsSurface`, which has the
+    public face of every running surface (``segment`` = part, t ∈ [0, 1]
+    across it).
+
+    Parameters
+    ----------
+    path_or_set : str, os.PathLike or SliceSet
+        A CONTACT slices file (read with :func:`switchsurf.read_slices`,
+        ``side`` applied) or a slice set.
+    curve : TrackCurve, optional
+        The rail's track curve; default a straight reference line (S = X).
+    side : {"right", "left"}
+        Rail described by a slices file (ignored for a SliceSet, which knows).
+    longitudinal : {None, "not-a-knot", "adaptive", "pchip"}
+        None: the published scheme unless the spacing is extreme (then
+        "adaptive", with a warning). "not-a-knot": CONTACT's published scheme
+        exactly, whatever the spacing.
+    **options
+        ``ds``, ``approximate``, ``ends``, ``ratio_limit``, ``profile_scale``
+        (for a file) — see :class:`PartsSurface` and :func:`read_slices`.
+    """
+    profile_scale = options.pop("profile_scale", None)
+    if isinstance(path_or_set, SliceSet):
+        sl = path_or_set
+    elif isinstance(path_or_set, (str, os.PathLike)):
+        sl = read_slices(path_or_set, side=side, profile_scale=profile_scale)
+    else:
+        raise SurfaceError(f"expected a slices file path or a SliceSet, got {type(path_or_set).__name__}")
+    return PartsSurface(sl, curve, longitudinal=longitudinal, **options)

@@ -1,0 +1,624 @@
+"""What every running surface shares, whichever way it is built.
+
+A running surface is a family of segments (thesis mode) or parts (parts
+mode), each a patch p(t, S) = (y, z) in the yz-plane of a track curve's frame,
+t ∈ [0, 1] across the segment and S along the curve, placed in space by
+
+    r(t, S) = R(S) + A(S)·[0, y, z]ᵀ        (thesis eq. 2.5, §3.3).
+
+:class:`RunningSurface` holds everything that follows from the local patch
+and the track frame, written once for both modes: the checking of queries,
+the meaning of ``ends`` and ``S_range``, the global point, tangents, normal,
+second derivatives and principal curvatures, the creases across joins, the
+segment boundaries, ``locate`` and ``height``, and grids for plots and
+export. A mode supplies its local evaluation.
+
+The ends
+--------
+Both modes mean the same by ``ends``. With ``ends="error"`` the surface is
+defined from the first to the last section (slice) and refuses S beyond.
+With ``ends="sweep"`` (the default) it continues over the whole track curve:
+let S_e be the first (or last) section position, p_e(t) = p(t, S_e) the end
+profile and d_e(t) = ∂p/∂S(t, S_e) its one-sided slope there. At distance
+s = S − S_e beyond it (negative before the first section)
+
+    p(t, S) = p_e(t) + d_e(t)·g(s),   g(s) = s·(1 − |s|/ℓ)²  for |s| ≤ ℓ,
+    p(t, S) = p_e(t)                                    for |s| > ℓ,
+
+placed on the track frame at S. g(0) = 0, g′(0) = 1 and g(±ℓ) = g′(±ℓ) = 0,
+so p and ∂p/∂S are continuous at S_e and at S_e ± ℓ: the surface is C¹ in S
+at both junctions (not C²), and beyond the blend zone of length ℓ (default:
+the first and last section spacing) it is exactly the end profile swept
+along the track curve. Inside the zone the profile departs from p_e by at
+most 4ℓ/27·|d_e|. g is a cubic in s (:func:`blend_polynomial`), so a mode
+whose patch is piecewise polynomial in S can hold the blend zones as pieces
+of its own (parts mode does).
+
+What a mode supplies
+--------------------
+A subclass calls :meth:`RunningSurface._init_surface` with its track curve,
+section positions, ``ends``, blend lengths and the orientation of each
+segment, and implements
+
+- ``n_segments``;
+- ``_local(seg, t, S, nt, nS)`` → ndarray (Q, nt + 1, nS + 1, 2), the local
+  derivatives D[q, a, b] = ∂^(a+b)(y, z)/∂t^a ∂S^b at checked, flat queries
+  anywhere in ``S_range`` (NaN where a part is absent); a mode that
+  evaluates only between the sections gets the ends from
+  :meth:`_with_end_blends`;
+- optionally ``_locate(S, y)`` → (seg, t), flat, seg = −1 and t = NaN where
+  nothing covers y; the default finds the segment whose boundary curves
+  enclose y and solves y(t, S) = y by Newton's method.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import DomainError, SurfaceError
+from ..segments import segment_name
+from . import geometry as geo
+
+__all__ = ["RunningSurface", "SurfaceGrid", "end_blend", "blend_polynomial", "S_SLACK", "T_SLACK"]
+
+#: Slack (m) when a query S is compared with the ends of S_range, so that S
+#: computed by floating-point arithmetic at an end is accepted.
+S_SLACK = 1e-9
+
+#: Slack of t beyond [0, 1] accepted as rounding (and clipped).
+T_SLACK = 1e-12
+
+ENDS = ("sweep", "error")
+
+
+@dataclass(frozen=True)
+class SurfaceGrid:
+    """Surface sampled on a (segment, S, t) grid.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n_t,)
+        Segment parameter values.
+    S : ndarray, shape (n_S,)
+        Track positions (m).
+    points : ndarray, shape (m, n_S, n_t, 3)
+        Global points (m) of each segment; NaN where a part is absent.
+    normals : ndarray, shape (m, n_S, n_t, 3)
+        Unit normals, away from the material.
+    local : ndarray, shape (m, n_S, n_t, 2)
+        (y, z) in the track frame (m).
+    """
+
+    t: np.ndarray
+    S: np.ndarray
+    points: np.ndarray
+    normals: np.ndarray
+    local: np.ndarray
+
+    @property
+    def n_segments(self):
+        return self.points.shape[0]
+
+
+def end_blend(s, side, ell):
+    """The end blend g(s) = s·(1 − side·s/ℓ)² on 0 <= side·s <= ℓ, zero beyond, and g′, g″.
+
+    Parameters
+    ----------
+    s : ndarray
+        Distance beyond the end section (m): negative before the first
+        (side = −1), positive after the last (side = +1).
+    side : {-1.0, 1.0}
+    ell : float
+        Length of the blend zone (m).
+    """
+    w = side * s / ell
+    inside = w <= 1.0
+    g = np.where(inside, s * (1.0 - w) ** 2, 0.0)
+    g1 = np.where(inside, (1.0 - w) * (1.0 - 3.0 * w), 0.0)
+    g2 = np.where(inside, (-4.0 * side + 6.0 * s / ell) / ell, 0.0)
+    return g, g1, g2
+
+
+def blend_polynomial(side, ell):
+    """Power coefficients of g(s) in s, highest first: s³/ℓ² − 2·side·s²/ℓ + s (see :func:`end_blend`)."""
+    return np.array([1.0 / ell ** 2, -2.0 * side / ell, 1.0, 0.0])
+
+
+class RunningSurface:
+    """The public face of a running surface (both modes); see the module docstring.
+
+    Attributes
+    ----------
+    curve : TrackCurve
+        The track curve the surface is placed on.
+    S_sections : ndarray, shape (n,)
+        Positions of the sections (slices) the surface is built from (m).
+    ends : {"sweep", "error"}
+    blend_length : (float, float)
+        Lengths (m) of the blend zones before the first and after the last section.
+    """
+
+    #: What the data sections are called in messages ("sections", "slices").
+    _section_noun = "sections"
+
+    # ------------------------------------------------------------ set-up
+    def _init_surface(self, curve, S_sections, ends, blend_length, orientation):
+        """Store what the base needs; check ``ends`` and ``blend_length``.
+
+        Parameters
+        ----------
+        curve : TrackCurve
+        S_sections : array_like, shape (n,), increasing
+        ends : {"sweep", "error"}
+        blend_length : float, (float, float) or None
+            None: the first and last section spacing.
+        orientation : array_like, shape (n_segments,)
+            ±1 per segment: the normal is orientation·(r_S × r_t)/|…|.
+        """
+        if ends not in ENDS:
+            raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
+        S_k = np.array(S_sections, dtype=float)
+        S_k.setflags(write=False)
+        if blend_length is None:
+            blend_length = (S_k[1] - S_k[0], S_k[-1] - S_k[-2])
+        ell = np.broadcast_to(np.asarray(blend_length, dtype=float), (2,))
+        if not np.all(np.isfinite(ell) & (ell > 0)):
+            raise SurfaceError(f"blend_length {blend_length!r} must be positive and finite",
+                               fix="give a length in metres, e.g. the section spacing")
+        self.curve = curve
+        self.S_sections = S_k
+        self.ends = ends
+        self.blend_length = (float(ell[0]), float(ell[1]))
+        self._orient = np.asarray(orientation, dtype=float)
+
+    # --------------------------------------------------------------- domain
+    @property
+    def n_sections(self):
+        """Number of sections (slices) the surface is built from."""
+        return self.S_sections.size
+
+    @property
+    def S_range(self):
+        """(S_min, S_max) where the surface may be evaluated (m).
+
+        The whole track curve for ``ends="sweep"``, the first to the last
+        section for ``ends="error"``.
+        """
+        if self.ends == "sweep":
+            return self.curve.S_range
+        return float(self.S_sections[0]), float(self.S_sections[-1])
+
+    def _prepare(self, segment, t, S):
+        """Broadcast and check a query; return flat (seg, t, S) and the broadcast shape.
+
+        Refuses what is surely a mistake: arrays that do not broadcast, a
+        segment that is not a whole number or out of range, a bool, NaN or a
+        t outside [0, 1] beyond rounding (:data:`T_SLACK`), an S outside
+        :attr:`S_range` (:data:`S_SLACK`).
+        """
+        try:
+            seg, t, S = np.broadcast_arrays(np.asarray(segment), np.asarray(t), np.asarray(S, dtype=float))
+        except ValueError:
+            raise DomainError(f"segment, t and S do not broadcast together: shapes "
+                              f"{np.shape(segment)}, {np.shape(t)}, {np.shape(S)}",
+                              fix="give arrays of one shape, or shapes numpy can broadcast") from None
+        shape = seg.shape
+        seg, t = seg.ravel(), t.ravel()
+        m = self.n_segments
+        if seg.dtype.kind not in "iu":
+            f = seg.astype(float) if seg.dtype.kind in "fb" else None
+            if seg.dtype.kind == "b" or f is None or not np.all(np.isfinite(f)) or not np.all(f == np.round(f)):
+                raise DomainError(f"segment numbers must be integers (whole numbers), got {seg[:3]!r}",
+                                  fix=f"use 0 .. {m - 1} (segment I is 0)")
+        seg = seg.astype(np.intp)
+        bad = (seg < 0) | (seg >= m)
+        if np.any(bad):
+            raise DomainError(f"segment {int(seg[bad][0])} is out of range (outside 0..{m - 1}): this surface "
+                              f"has {m} segments, numbered 0 .. {m - 1} (I .. {segment_name(m - 1)})",
+                              fix="choose a segment number in that range")
+        if t.dtype.kind not in "iuf":
+            raise DomainError(f"t must be a real number in [0, 1], got {t[:3]!r}",
+                              fix="give t as a float (0 at the segment's start, 1 at its end)")
+        t = t.astype(float)
+        bad = ~((t >= -T_SLACK) & (t <= 1.0 + T_SLACK))
+        if np.any(bad):
+            raise DomainError(f"t = {t[bad][0]!r} is outside [0, 1]; t must lie in [0, 1], the relative "
+                              "place within a segment", fix="use 0 <= t <= 1, and the next segment beyond")
+        return seg, np.clip(t, 0.0, 1.0), self._check_S(S.ravel()), shape
+
+    def _check_S(self, S):
+        """S (flat) checked against :attr:`S_range` and clipped to it."""
+        lo, hi = self.S_range
+        bad = ~((S >= lo - S_SLACK) & (S <= hi + S_SLACK))
+        if np.any(bad):
+            s = float(S[bad][0])
+            c_lo, c_hi = self.curve.S_range
+            noun = self._section_noun
+            if self.ends == "error" and np.isfinite(s) and c_lo <= s <= c_hi:
+                raise DomainError(f"S = {s:.6g} m is outside the {noun}, which cover [{lo:.6g}, {hi:.6g}] m, "
+                                  "and this surface was built with ends='error'", S=s,
+                                  fix=f"query between the first and last of the {noun}, "
+                                      "or build with ends='sweep'")
+            raise DomainError(f"S = {s:.6g} m is outside the track curve, which covers [{c_lo:.6g}, {c_hi:.6g}] m",
+                              S=s, fix="query within the surface's S_range, or extend the track data")
+        return np.clip(S, lo, hi)
+
+    def _broadcast_Sy(self, S, y):
+        try:
+            S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
+        except ValueError:
+            raise DomainError(f"S and y do not broadcast together: shapes {np.shape(S)}, {np.shape(y)}",
+                              fix="give arrays of one shape") from None
+        return S.shape, self._check_S(S.ravel()), y.ravel()
+
+    # --------------------------------------------------------------- ends
+    def _with_end_blends(self, kernel, seg, t, S, nt, nS):
+        """Local derivatives with the swept ends, from a kernel valid between the sections.
+
+        ``kernel(seg, t, S, nt, nS)`` evaluates for S within the sections;
+        beyond them the end blend of the module docstring is applied.
+        """
+        lo, hi = float(self.S_sections[0]), float(self.S_sections[-1])
+        S_in = np.clip(S, lo, hi)
+        if self.ends == "error" or (S.size and S.min() >= lo and S.max() <= hi):
+            return kernel(seg, t, S_in, nt, nS)
+        full = kernel(seg, t, S_in, nt, max(nS, 1))
+        out = full[:, :, : nS + 1].copy()
+        for side, ell, mask in ((-1.0, self.blend_length[0], S < lo), (1.0, self.blend_length[1], S > hi)):
+            if not np.any(mask):
+                continue
+            E = full[mask]
+            d = E[:, :, 1]                             # ∂p/∂S at the end section, per t-order
+            g, g1, g2 = end_blend(S[mask] - (lo if side < 0 else hi), side, ell)
+            o = np.zeros(E.shape[:2] + (nS + 1, 2))
+            o[:, :, 0] = E[:, :, 0] + d * g[:, None, None]
+            if nS >= 1:
+                o[:, :, 1] = d * g1[:, None, None]
+            if nS >= 2:
+                o[:, :, 2] = d * g2[:, None, None]
+            out[mask] = o
+        return out
+
+    # ------------------------------------------------------------ global
+    CHUNK = 8192
+    """Queries evaluated per pass: keeps temporaries in cache (speed only)."""
+
+    def _track(self, S, nd):
+        """:func:`~switchsurf.surfaces.geometry.track_jets` of this surface's curve."""
+        return geo.track_jets(self.curve, S, nd)
+
+    def _global(self, seg, t, S, nd, track=None):
+        """r and its derivatives up to order nd: dict of (Q, 3) arrays, plus the local D."""
+        Q = t.size
+        if Q <= self.CHUNK:
+            return self._global_chunk(seg, t, S, nd, track)
+        parts = []
+        for i in range(0, Q, self.CHUNK):
+            sl = slice(i, i + self.CHUNK)
+            tr = None if track is None else geo.slice_track(track, sl)
+            parts.append(self._global_chunk(seg[sl], t[sl], S[sl], nd, tr))
+        return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+
+    def _global_chunk(self, seg, t, S, nd, track):
+        D = self._local(seg, t, S, nd, nd)
+        with np.errstate(invalid="ignore"):
+            out = geo.global_derivatives(D, track if track is not None else self._track(S, nd), nd)
+        out["D"] = D
+        return out
+
+    def _unit_normal(self, seg, r_t, r_S):
+        with np.errstate(invalid="ignore"):
+            n = np.cross(r_S, r_t) * self._orient[seg][:, None]
+            return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+    def _query(self, segment, t, S, nd):
+        seg, t, S, shape = self._prepare(segment, t, S)
+        return self._global(seg, t, S, nd), seg, shape
+
+    # ------------------------------------------------------------- public
+    def local_point(self, segment, t, S, nu_t=0, nu_S=0):
+        """Local point (y, z)(t, S) in the track frame, or a partial derivative.
+
+        Parameters
+        ----------
+        segment : int or array_like of int
+            Segment (part) number, 0 .. n_segments − 1, from the track-centre
+            side (0 is the thesis's segment I).
+        t : float or array_like
+            Place within the segment, 0 <= t <= 1 (thesis §3.3).
+        S : float or array_like
+            Track position (m), within :attr:`S_range`.
+        nu_t, nu_S : int
+            Orders of the t- and S-derivative (each 0..2).
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            (y, z) in metres (derivatives per unit t and per metre of S), with
+            ``...`` the broadcast shape of segment, t and S; NaN where a part
+            is absent.
+        """
+        seg, t, S, shape = self._prepare(segment, t, S)
+        if not (0 <= nu_t <= 2 and 0 <= nu_S <= 2):
+            raise DomainError(f"derivative orders nu_t = {nu_t}, nu_S = {nu_S} are not available",
+                              fix="use orders 0, 1 or 2")
+        D = self._local(seg, t, S, nu_t, nu_S)
+        return D[:, nu_t, nu_S].reshape(shape + (2,))
+
+    def point(self, segment, t, S):
+        """Global point r(t, S) = R(S) + A(S)·[0, y, z] (thesis eq. 2.5, §3.3).
+
+        Parameters
+        ----------
+        segment : int or array_like of int
+            Segment (part) number, 0 .. n_segments − 1, from the track-centre side.
+        t : float or array_like
+            Place within the segment, 0 <= t <= 1.
+        S : float or array_like
+            Track position (m), within ``S_range``.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+            Global coordinates (m); ``...`` is the broadcast shape of segment, t and S.
+        """
+        g, _, shape = self._query(segment, t, S, 0)
+        return g["r"].reshape(shape + (3,))
+
+    def tangents(self, segment, t, S):
+        """Tangent vectors (r_t, r_S) of the surface.
+
+        r_t = A·[0, y_t, z_t] (m per unit t, across the rail) and
+        r_S = R′ + A′·[0, y, z] + A·[0, y_S, z_S] (dimensionless, along it).
+
+        Returns
+        -------
+        r_t, r_S : ndarray, shape (..., 3)
+        """
+        g, _, shape = self._query(segment, t, S, 1)
+        return g["r_t"].reshape(shape + (3,)), g["r_S"].reshape(shape + (3,))
+
+    def normal(self, segment, t, S):
+        """Unit normal, shape (..., 3), pointing away from the rail material (upwards on the running surface)."""
+        g, seg, shape = self._query(segment, t, S, 1)
+        return self._unit_normal(seg, g["r_t"], g["r_S"]).reshape(shape + (3,))
+
+    def evaluate(self, segment, t, S, second=False):
+        """Point, tangents and normal in one pass (what a contact search needs).
+
+        Returns
+        -------
+        dict of str -> ndarray
+            ``"point"``, ``"r_t"``, ``"r_S"``, ``"normal"``, each of shape
+            (..., 3); with ``second=True`` also ``"r_tt"``, ``"r_tS"``, ``"r_SS"``.
+        """
+        g, seg, shape = self._query(segment, t, S, 2 if second else 1)
+        out = {"point": g["r"], "r_t": g["r_t"], "r_S": g["r_S"],
+               "normal": self._unit_normal(seg, g["r_t"], g["r_S"])}
+        if second:
+            out.update(r_tt=g["r_tt"], r_tS=g["r_tS"], r_SS=g["r_SS"])
+        return {k: v.reshape(shape + (3,)) for k, v in out.items()}
+
+    def second_derivatives(self, segment, t, S):
+        """(r_tt, r_tS, r_SS), each of shape (..., 3).
+
+        r_tt = A·p_tt, r_tS = A′·p_t + A·p_tS,
+        r_SS = R″ + A″·p + 2A′·p_S + A·p_SS, with p = [0, y, z].
+        """
+        e = self.evaluate(segment, t, S, second=True)
+        return e["r_tt"], e["r_tS"], e["r_SS"]
+
+    def principal_curvatures(self, segment, t, S):
+        """Principal curvatures and directions of the surface.
+
+        From the first fundamental form (E, F, G) = (r_t·r_t, r_t·r_S, r_S·r_S)
+        and the second (L, M, N) = (r_tt·n, r_tS·n, r_SS·n) with the unit
+        normal n of :meth:`normal`: κ = H ± √(H² − K). The sign convention
+        follows the normal: κ < 0 where the surface bends away from n (a
+        convex rail crown, z″ < 0 in the thesis's terms), κ > 0 in a valley.
+
+        Returns
+        -------
+        kappa : ndarray, shape (..., 2)
+            Principal curvatures (1/m), ascending.
+        directions : ndarray, shape (..., 2, 3)
+            Corresponding unit tangent directions (global).
+        """
+        g, seg, shape = self._query(segment, t, S, 2)
+        n = self._unit_normal(seg, g["r_t"], g["r_S"])
+        with np.errstate(invalid="ignore"):
+            kappa, dirs = geo.principal_curvatures(g["r_t"], g["r_S"], g["r_tt"], g["r_tS"], g["r_SS"], n)
+        return kappa.reshape(shape + (2,)), dirs.reshape(shape + (2, 3))
+
+    # ----------------------------------------------------------- joins
+    def _S_samples(self, S):
+        if S is None:
+            lo, hi = float(self.S_sections[0]), float(self.S_sections[-1])
+            S = np.union1d(np.linspace(lo, hi, 401), self.S_sections)
+        return np.asarray(S, dtype=float).ravel()
+
+    def join_creases(self, S=None):
+        """Angle between the normals of neighbouring segments across each join.
+
+        The thesis's scheme makes the joins continuous but not tangent
+        continuous (§3.4); this measures the kink. NaN where a part is absent.
+
+        Parameters
+        ----------
+        S : array_like, shape (n_S,), optional
+            Where to measure (m); default 401 points over the sections plus
+            the section positions.
+
+        Returns
+        -------
+        S : ndarray, shape (n_S,)
+        angle : ndarray, shape (n_segments − 1, n_S)
+            Crease angle (rad) of join j (between segment j and j + 1).
+        """
+        S = self._S_samples(S)
+        m = self.n_segments
+        if m < 2:
+            return S, np.zeros((0, S.size))
+        seg = np.concatenate([np.repeat(np.arange(m - 1), S.size), np.repeat(np.arange(1, m), S.size)])
+        t = np.concatenate([np.ones((m - 1) * S.size), np.zeros((m - 1) * S.size)])
+        n = self.normal(seg, t, np.tile(S, 2 * (m - 1))).reshape(2, m - 1, S.size, 3)
+        cos = np.einsum("jsi,jsi->js", n[0], n[1])
+        sin = np.linalg.norm(np.cross(n[0], n[1]), axis=-1)
+        return S, np.arctan2(sin, cos)
+
+    def max_crease(self, S=None):
+        """Largest join crease: (angle in rad, join number, S in m).
+
+        Joins where a part is absent are left out; (0.0, None, None) when
+        there is no join anywhere.
+        """
+        S, ang = self.join_creases(S)
+        if ang.size == 0 or not np.any(np.isfinite(ang)):
+            return 0.0, None, None
+        j, i = np.unravel_index(int(np.nanargmax(ang)), ang.shape)
+        return float(ang[j, i]), int(j), float(S[i])
+
+    def segment_boundaries(self, S):
+        """Lateral position y of every segment boundary curve at S (the segment ends).
+
+        Returns
+        -------
+        ndarray, shape (..., n_segments + 1)
+            y (m) at t = 0 of each segment and t = 1 of the last; NaN where a
+            part is absent.
+        """
+        S = np.asarray(S, dtype=float)
+        Sf = self._check_S(S.ravel())
+        m = self.n_segments
+        seg = np.concatenate([np.repeat(np.arange(m), Sf.size), np.full(Sf.size, m - 1)])
+        t = np.concatenate([np.zeros(m * Sf.size), np.ones(Sf.size)])
+        y = self._local(seg, t, np.tile(Sf, m + 1), 0, 0)[:, 0, 0, 0]
+        return y.reshape(m + 1, Sf.size).T.reshape(S.shape + (m + 1,))
+
+    # ----------------------------------------------------- locate, height
+    def _locate(self, S, y):
+        """Segment and t at flat (S, y): the segment whose boundary curves enclose y,
+        then Newton's method on y(t, S) = y (exact in one step for a y-linear t)."""
+        b = self.segment_boundaries(S)                          # (Q, m+1)
+        lo = np.minimum(b[:, :-1], b[:, 1:])
+        hi = np.maximum(b[:, :-1], b[:, 1:])
+        inside = (y[:, None] >= lo) & (y[:, None] <= hi)
+        found = inside.any(axis=1)
+        seg = np.where(found, np.argmax(inside, axis=1), 0)
+        q = np.arange(S.size)
+        y0, y1 = b[q, seg], b[q, seg + 1]
+        t = np.clip(np.where(y1 != y0, (y - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
+        for _ in range(50):
+            D = self._local(seg, t, S, 1, 0)
+            r = np.where(found, D[:, 0, 0, 0] - y, 0.0)
+            if np.all(np.abs(r) <= 1e-15):
+                break
+            t = np.clip(t - r / np.where(found, D[:, 1, 0, 0], 1.0), 0.0, 1.0)
+        return np.where(found, seg, -1), np.where(found, t, np.nan)
+
+    def locate(self, S, y, *, missing="raise"):
+        """Segment and t of the surface point at lateral position y (track frame).
+
+        Parameters
+        ----------
+        S, y : array_like
+            Track position and lateral coordinate (m), broadcast together.
+        missing : {"raise", "nan"}
+            Where no segment covers y at S: raise :class:`DomainError`, or
+            return segment −1 and t NaN.
+
+        Returns
+        -------
+        segment : ndarray of int, shape (...)
+        t : ndarray, shape (...)
+        """
+        if missing not in ("raise", "nan"):
+            raise DomainError(f"missing = {missing!r} must be 'raise' or 'nan'")
+        shape, S, y = self._broadcast_Sy(S, y)
+        seg, t = self._locate(S, y)
+        bad = seg < 0
+        if missing == "raise" and np.any(bad):
+            i = int(np.argmax(bad))
+            raise DomainError(self._uncovered(S[i], y[i]), S=float(S[i]),
+                              fix="query within the rail's lateral extent at that S (segment_boundaries), "
+                                  "or pass missing='nan'")
+        return seg.reshape(shape), t.reshape(shape)
+
+    def _uncovered(self, S, y):
+        b = self.segment_boundaries(S)
+        if np.all(np.isnan(b)):
+            return (f"y = {y:.6g} m is beyond the surface at S = {S:.6g} m: no part of the surface covers it "
+                    "there, none is present")
+        return (f"y = {y:.6g} m is beyond the surface at S = {S:.6g} m, which spans y = "
+                f"{np.nanmin(b):.6g} .. {np.nanmax(b):.6g} m: no part of the surface covers it there")
+
+    #: What height does where no segment covers y: "nan" or "raise".
+    _height_missing = "nan"
+
+    def height(self, S, y):
+        """Height z of the running surface at lateral position y, track frame (m).
+
+        Finds the segment (part) and t with y(t, S) = y (:meth:`locate`) and
+        returns z(t, S).
+
+        Parameters
+        ----------
+        S, y : array_like
+            Broadcast together (m).
+
+        Returns
+        -------
+        ndarray, shape (...)
+            Broadcast shape of S and y; NaN where no part covers y.
+        """
+        shape, Sf, yf = self._broadcast_Sy(S, y)
+        seg, t = self._locate(Sf, yf)
+        bad = seg < 0
+        if self._height_missing == "raise" and np.any(bad):
+            i = int(np.argmax(bad))
+            raise DomainError(self._uncovered(Sf[i], yf[i]), S=float(Sf[i]),
+                              fix="query within the rail's lateral extent")
+        out = np.full(Sf.size, np.nan)
+        ok = ~bad
+        if np.any(ok):
+            out[ok] = self._local(seg[ok], t[ok], Sf[ok], 0, 0)[:, 0, 0, 1]
+        return out.reshape(shape)
+
+    # ------------------------------------------------------------- grids
+    def grid(self, n_t=21, n_S=201, S=None, segments=None):
+        """Evaluate points and normals on a grid, for plotting and export.
+
+        The track frame is evaluated once per S and shared by all t.
+
+        Parameters
+        ----------
+        n_t : int
+            Points per segment across the rail (t = 0 .. 1).
+        n_S : int
+            Points along the rail over :attr:`S_range` (ignored when S is given).
+        S : array_like, shape (n_S,), optional
+            Explicit track positions (m).
+        segments : sequence of int, optional
+            Which segments (default all).
+
+        Returns
+        -------
+        SurfaceGrid
+        """
+        segs = np.arange(self.n_segments) if segments is None else np.asarray(segments, dtype=np.intp)
+        S = np.linspace(*self.S_range, int(n_S)) if S is None else np.asarray(S, dtype=float).ravel()
+        t = np.linspace(0.0, 1.0, int(n_t))
+        self._prepare(segs[:, None, None], t[None, None, :], S[None, :, None])
+        R, A, omega = self._track(self._check_S(S), 1)
+        iS = np.broadcast_to(np.arange(S.size)[None, :, None], (segs.size, S.size, t.size)).ravel()
+        seg = np.broadcast_to(segs[:, None, None], (segs.size, S.size, t.size)).ravel()
+        tt = np.broadcast_to(t[None, None, :], (segs.size, S.size, t.size)).ravel()
+        track = ([R[0][iS], R[1][iS]], A[iS], [omega[0][iS]])
+        g = self._global(seg, tt, self._check_S(S)[iS], 1, track=track)
+        shape = (segs.size, S.size, t.size)
+        return SurfaceGrid(t=t, S=S, points=g["r"].reshape(shape + (3,)),
+                           normals=self._unit_normal(seg, g["r_t"], g["r_S"]).reshape(shape + (3,)),
+                           local=g["D"][:, 0, 0].reshape(shape + (2,)))

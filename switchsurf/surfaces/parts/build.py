@@ -1,0 +1,577 @@
+"""Building a parts-mode surface: functions from slices to an immutable patch.
+
+The published scheme (CONTACT's, with its defaults), step by step:
+
+1. **Slices.** Each slice k is an interpolating cubic spline (y(s), z(s)) in
+   summed chord length s from its first point, not-a-knot ends, no smoothing.
+2. **Parts and resampling** (:func:`resample`). Part p runs between features
+   p and p+1. Its length L_p is the largest over the slices where it is
+   present; it gets ``nseg_p = ceil(L_p/ds − 1e-9)`` segments (``ds`` =
+   0.5 mm), and in every slice where present it is resampled at
+   ``nseg_p + 1`` points uniform in that slice's own arc length. Consecutive
+   parts share their end point, so the resampled points are numbered
+   v = 0 … N−1 across all parts, N = 1 + Σ nseg_p; v, the point index, is the
+   surface's lateral parameter.
+3. **Lateral direction** (:func:`lateral_coefficients`). In each slice a
+   not-a-knot cubic spline in v over its own active points [j0, j1], written
+   in the uniform cubic B-spline basis B_m (centred at v = m, support
+   [m−2, m+2]); its coefficients are those of B_{j0−1} … B_{j1+1}: one guard
+   coefficient beyond each active end.
+4. **Longitudinal direction** (:func:`longitudinal_coefficients`). Each
+   coefficient column m is interpolated in S (not-a-knot) over each maximal
+   run of consecutive slices that have it. A point (S, v) is defined only
+   where all 4 × 4 contributing coefficients are active: the 4 columns
+   around v, each over a run that contains the S interval. So a part that
+   starts in slice k is defined from S_k on. A run needs at least 4 slices.
+5. **Approximation** (``U_INTPOL = 2``, or ``approximate=True``): the
+   per-slice coefficients are used as B-spline control points in S, on
+   knots at the slice positions extended by their end spacing, with one
+   control point extrapolated linearly beyond each end of a run.
+
+No overshoot (``longitudinal="adaptive"``). A not-a-knot spline across very
+uneven spacing (a long interval beside short ones) overshoots, by hundreds
+of millimetres in measured crossings with slices 25 m apart next to slices
+3 cm apart. An interval is *sparse* when it is more than ``ratio_limit``
+(10) times as long as a neighbouring interval of the same run. The adaptive
+scheme is a C¹ piecewise cubic Hermite interpolant in S: on every maximal
+group of consecutive non-sparse intervals with at least 4 slices, the node
+slopes are those of the not-a-knot spline *of that group alone*, so
+intervals away from a sparse one are exactly the published scheme applied
+to their dense run; at both ends of a sparse interval (and in dense groups
+too short for a spline) the slopes are PCHIP's (Fritsch–Carlson, weighted
+harmonic mean), which keeps each sparse interval within the range of its
+two slices. Only the sparse intervals and the one dense interval beside
+each change. ``longitudinal=None`` uses the published scheme unless some
+neighbouring intervals differ by more than ``ratio_limit`` (ordinary dense
+data reach ratios of about 6.7), in which case the adaptive scheme is used
+and a :class:`~switchsurf.errors.SwitchSurfWarning` names the intervals;
+``"not-a-knot"`` asks for the published scheme whatever the spacing;
+``"pchip"`` uses PCHIP slopes everywhere. In the default and adaptive modes
+a run of 2 or 3 slices (too short for a not-a-knot spline) uses PCHIP and is
+reported; the published mode refuses it.
+
+The ends (:func:`end_pieces`). Every coefficient column is a cubic in S on
+each interval, and so is the end blend of :mod:`switchsurf.surfaces.base`;
+with ``ends="sweep"`` the blend zones and the swept stretches beyond are
+appended as further pieces, so the patch covers the whole ``S_range`` and
+evaluation, bounds and root finding need no special case at the ends.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import interpolate, linalg
+
+from ...errors import DomainError, SurfaceError, SwitchSurfWarning
+from ..base import blend_polynomial
+
+__all__ = ["PartsPatch", "Resampling", "LONGITUDINAL_KINDS", "build_patch", "resample",
+           "lateral_coefficients", "longitudinal_coefficients", "end_pieces", "evaluate", "jet",
+           "uniform_weights", "sparse_intervals", "UNIFORM"]
+
+#: Longitudinal schemes of parts mode.
+LONGITUDINAL_KINDS = ("not-a-knot", "adaptive", "pchip")
+
+#: Uniform cubic B-spline on [0, 1]: weights of B_{j-1}, B_j, B_{j+1}, B_{j+2}
+#: as polynomials in u, rows = basis, columns = powers u^0..u^3.
+UNIFORM = np.array([[1.0, -3.0, 3.0, -1.0],
+                    [4.0, 0.0, -6.0, 3.0],
+                    [1.0, 3.0, 3.0, -3.0],
+                    [0.0, 0.0, 0.0, 1.0]]) / 6.0
+
+
+def uniform_weights(u, nu=0):
+    """Weights (..., 4) of the 4 uniform cubic B-splines on a unit interval at u, nu-th derivative."""
+    if nu == 0:
+        P = np.stack([np.ones_like(u), u, u * u, u * u * u], axis=-1)
+    elif nu == 1:
+        P = np.stack([np.zeros_like(u), np.ones_like(u), 2 * u, 3 * u * u], axis=-1)
+    elif nu == 2:
+        P = np.stack([np.zeros_like(u), np.zeros_like(u), 2 * np.ones_like(u), 6 * u], axis=-1)
+    else:
+        raise DomainError(f"derivative order {nu} in v is not available", fix="use 0, 1 or 2")
+    return P @ UNIFORM.T
+
+
+def _notaknot_uniform(values):
+    """Coefficients of the not-a-knot cubic interpolant on v = 0..n-1 in the uniform basis.
+
+    Parameters
+    ----------
+    values : ndarray, shape (n, k)
+        Data at the integer nodes, n >= 4.
+
+    Returns
+    -------
+    ndarray, shape (n + 2, k)
+        Coefficients of B_{-1} … B_{n} (B_m centred at m).
+
+    Notes
+    -----
+    Interpolation rows: (c_{i-1} + 4 c_i + c_{i+1}) / 6 = f_i. Not-a-knot rows:
+    the jump of f''' at v = 1 and v = n−2 vanishes, which for uniform cubic
+    B-splines is the fourth difference of the five coefficients around the
+    knot: c_{m-2} − 4c_{m-1} + 6c_m − 4c_{m+1} + c_{m+2} = 0.
+    """
+    n = values.shape[0]
+    size = n + 2
+    ab = np.zeros((9, size))  # banded storage, 4 sub- and 4 super-diagonals
+
+    def put(row, col, val):
+        ab[4 + row - col, col] = val
+
+    for c, w in zip(range(5), (1, -4, 6, -4, 1)):
+        put(0, c, w)
+        put(size - 1, size - 5 + c, w)
+    for r in range(1, n + 1):
+        put(r, r - 1, 1 / 6)
+        put(r, r, 4 / 6)
+        put(r, r + 1, 1 / 6)
+    rhs = np.zeros((size,) + values.shape[1:])
+    rhs[1:n + 1] = values
+    return linalg.solve_banded((4, 4), ab, rhs)
+
+
+def _runs(mask):
+    """Maximal runs of True in a 1-d bool array: list of (first, last) inclusive."""
+    m = np.concatenate([[False], mask, [False]])
+    d = np.diff(m.astype(int))
+    starts = np.flatnonzero(d == 1)
+    stops = np.flatnonzero(d == -1) - 1
+    return list(zip(starts.tolist(), stops.tolist()))
+
+
+def _hermite_coeffs(x, y, dydx):
+    """Power coefficients (4, n-1, ...) (highest first, local variable x − x_i) of a cubic Hermite."""
+    h = np.diff(x).reshape((-1,) + (1,) * (y.ndim - 1))
+    delta = np.diff(y, axis=0) / h
+    d0, d1 = dydx[:-1], dydx[1:]
+    return np.stack([(d0 + d1 - 2 * delta) / h ** 2, (3 * delta - 2 * d0 - d1) / h, d0, y[:-1]])
+
+
+def sparse_intervals(S, ratio_limit):
+    """Indices of intervals of S more than ``ratio_limit`` times a neighbouring interval."""
+    h = np.diff(np.asarray(S, dtype=float))
+    sparse = np.zeros(h.size, dtype=bool)
+    if h.size >= 2:
+        sparse[1:] |= h[1:] > ratio_limit * h[:-1]
+        sparse[:-1] |= h[:-1] > ratio_limit * h[1:]
+    return np.flatnonzero(sparse)
+
+
+# --------------------------------------------------------------------- steps
+@dataclass(frozen=True)
+class Resampling:
+    """The slices resampled per part (step 2).
+
+    Attributes
+    ----------
+    nseg : ndarray of int, shape (n_parts,)
+        Segments (v intervals) per part.
+    v_start : ndarray of int, shape (n_parts + 1,)
+        First v of each part, and N − 1 at the end.
+    points : ndarray, shape (n_slices, N, 2)
+        Resampled (y, z) (m); NaN where a slice's part is absent.
+    j0, j1 : ndarray of int, shape (n_slices,)
+        First and last active v of each slice.
+    """
+
+    nseg: np.ndarray
+    v_start: np.ndarray
+    points: np.ndarray
+    j0: np.ndarray
+    j1: np.ndarray
+
+    @property
+    def n_points(self):
+        """N, the number of resampled points across all parts."""
+        return int(self.v_start[-1]) + 1
+
+
+def resample(slices, ds):
+    """Resample every slice's parts at a common count of points (step 2).
+
+    Parameters
+    ----------
+    slices : SliceSet
+    ds : float
+        Target spacing (m).
+
+    Returns
+    -------
+    Resampling
+    """
+    F = slices.features
+    n = slices.n_slices
+    present = slices.present
+    if not np.all(present.any(axis=0)):
+        p = int(np.argmin(present.any(axis=0)))
+        raise SurfaceError(f"part {p} is absent in every slice", file=slices.path,
+                           fix="remove its feature from the slices file")
+    L = np.nanmax(np.where(present, np.diff(F, axis=1), np.nan), axis=0)
+    nseg = np.maximum(np.ceil(L / ds - 1e-9).astype(int), 1)
+    v_start = np.concatenate([[0], np.cumsum(nseg)])
+    N = int(v_start[-1]) + 1
+    Y = np.full((n, N, 2), np.nan)
+    j0 = np.zeros(n, dtype=int)
+    j1 = np.zeros(n, dtype=int)
+    for k in range(n):
+        s = slices.arc_length(k)
+        spl = interpolate.CubicSpline(s, slices.profiles[k], bc_type="not-a-knot")
+        act = np.flatnonzero(present[k])
+        p0, p1 = int(act[0]), int(act[-1])
+        j0[k], j1[k] = v_start[p0], v_start[p1 + 1]
+        sj = np.empty(j1[k] - j0[k] + 1)
+        for p in range(p0, p1 + 1):
+            a, b = v_start[p] - j0[k], v_start[p + 1] - j0[k]
+            sj[a:b + 1] = F[k, p] + (F[k, p + 1] - F[k, p]) * np.arange(nseg[p] + 1) / nseg[p]
+        sj = np.clip(sj, s[0], s[-1])  # round-off at the profile's end
+        Y[k, j0[k]:j1[k] + 1] = spl(sj)
+        if j1[k] - j0[k] + 1 < 4:
+            raise SurfaceError(f"only {j1[k] - j0[k] + 1} resampled points in slice {k}; the lateral spline "
+                               "needs at least 4", file=slices.path, section=k, S=float(slices.S[k]),
+                               fix="use a smaller ds")
+    return Resampling(nseg=nseg, v_start=v_start, points=Y, j0=j0, j1=j1)
+
+
+def lateral_coefficients(res):
+    """Uniform B-spline coefficients in v of every slice (step 3).
+
+    Returns
+    -------
+    C : ndarray, shape (n_slices, N + 2, 2)
+        Column m holds the coefficient of B_{m−1}; NaN where inactive.
+    has : ndarray of bool, shape (n_slices, N + 2)
+    """
+    n, N = res.points.shape[0], res.n_points
+    C = np.full((n, N + 2, 2), np.nan)
+    has = np.zeros((n, N + 2), dtype=bool)
+    groups = {}
+    for k in range(n):
+        groups.setdefault((int(res.j0[k]), int(res.j1[k])), []).append(k)
+    for (a, b), ks in groups.items():
+        vals = res.points[ks, a:b + 1]                     # (nk, nj, 2)
+        rhs = np.moveaxis(vals, 1, 0).reshape(b - a + 1, -1)
+        coef = _notaknot_uniform(rhs).reshape(b - a + 3, len(ks), 2)
+        # active points a..b -> columns a .. b+2
+        C[ks, a:b + 3] = np.moveaxis(coef, 1, 0)
+        has[np.ix_(ks, np.arange(a, b + 3))] = True
+    return C, has
+
+
+def longitudinal_coefficients(S, C, has, *, scheme, approximate=False, ratio_limit=10.0, strict=False,
+                              path=None):
+    """Piecewise-cubic interpolants in S of every coefficient column (steps 4 and 5).
+
+    Parameters
+    ----------
+    S : ndarray, shape (n,)
+        Slice positions (m).
+    C, has : from :func:`lateral_coefficients`
+    scheme : {"not-a-knot", "adaptive", "pchip"}
+    approximate : bool
+        Control points instead of interpolation (``U_INTPOL = 2``).
+    ratio_limit : float
+        Spacing ratio above which an interval counts as sparse (adaptive).
+    strict : bool
+        Refuse runs shorter than 4 slices (the published scheme asked for).
+
+    Returns
+    -------
+    A : ndarray, shape (n − 1, N + 2, 4, 2)
+        Power coefficients per interval (highest first, in σ = S − S_i).
+    defined : ndarray of bool, shape (n − 1, N + 2)
+    short : list of (int, int)
+        Runs of 2–3 slices that fell back to PCHIP.
+    """
+    n, M = C.shape[0], C.shape[1]
+    A = np.full((n - 1, M, 4, 2), np.nan)
+    defined = np.zeros((n - 1, M), dtype=bool)
+    patterns = {}
+    for m in range(M):
+        patterns.setdefault(has[:, m].tobytes(), []).append(m)
+    short = []
+    for cols in patterns.values():
+        for k0, k1 in _runs(has[:, cols[0]]):
+            if k1 == k0:
+                continue
+            x = S[k0:k1 + 1]
+            data = C[k0:k1 + 1][:, cols]                      # (nk, ncols, 2)
+            if approximate:
+                pc = _approx_coeffs(S, data, (k0, k1))
+            else:
+                pc = _run_coeffs(x, data, (k0, k1), scheme, ratio_limit, strict, short, path)
+            A[k0:k1, cols] = np.moveaxis(pc, 0, 2)          # (nk-1, ncols, 4, 2)
+            defined[k0:k1, cols] = True
+    return A, defined, short
+
+
+def _run_coeffs(x, data, run, scheme, ratio_limit, strict, short, path):
+    """Power coefficients (4, nk-1, ncols, 2) of the longitudinal interpolant on one run."""
+    nk = x.size
+    k0, k1 = run
+    if nk < 4:
+        if strict:
+            raise SurfaceError(f"a part is present in only {nk} consecutive slices ({k0}..{k1}); the published "
+                               "scheme needs runs of at least 4", file=path, section=k0,
+                               S=float(x[0]), fix="use longitudinal=None or 'adaptive', or add slices")
+        short.append(run)
+        return _hermite_coeffs(x, data, interpolate.PchipInterpolator(x, data)(x, 1))
+    if scheme == "not-a-knot":
+        return interpolate.CubicSpline(x, data, bc_type="not-a-knot").c
+    pchip_slopes = interpolate.PchipInterpolator(x, data)(x, 1)
+    if scheme == "pchip":
+        return _hermite_coeffs(x, data, pchip_slopes)
+    sparse = sparse_intervals(x, ratio_limit)
+    if sparse.size == 0:
+        return interpolate.CubicSpline(x, data, bc_type="not-a-knot").c
+    slopes = pchip_slopes.copy()
+    dense = np.ones(nk - 1, dtype=bool)
+    dense[sparse] = False
+    for g0, g1 in _runs(dense):              # intervals g0..g1, nodes g0..g1+1
+        if g1 - g0 + 2 >= 4:
+            spl = interpolate.CubicSpline(x[g0:g1 + 2], data[g0:g1 + 2], bc_type="not-a-knot")
+            d = spl(x[g0:g1 + 2], 1)
+            lo = g0 + 1 if g0 > 0 else g0            # a node beside a sparse interval keeps PCHIP's slope
+            hi = g1 if g1 + 1 < nk - 1 else g1 + 1
+            slopes[lo:hi + 1] = d[lo - g0:hi - g0 + 1]
+    return _hermite_coeffs(x, data, slopes)
+
+
+def _approx_coeffs(S, data, run):
+    nk = data.shape[0]
+    h0, h1 = S[1] - S[0], S[-1] - S[-2]
+    tau = np.concatenate([S[0] - h0 * np.arange(3, 0, -1), S, S[-1] + h1 * np.arange(1, 4)])
+    k0, k1 = run
+    t = tau[k0:k1 + 7]                                  # knots S_{k0-3} .. S_{k1+3}
+    ext0 = (tau[k0 + 3] - tau[k0 + 2]) / (tau[k0 + 4] - tau[k0 + 3])
+    ext1 = (tau[k1 + 4] - tau[k1 + 3]) / (tau[k1 + 3] - tau[k1 + 2])
+    first = data[0] + ext0 * (data[0] - data[1]) if nk > 1 else data[0]
+    last = data[-1] + ext1 * (data[-1] - data[-2]) if nk > 1 else data[-1]
+    ctrl = np.concatenate([first[None], data, last[None]])
+    b = interpolate.BSpline(t, ctrl, 3, extrapolate=False)
+    left = S[k0:k1]
+    return np.stack([b(left, nu=3 - p) / math.factorial(3 - p) for p in range(4)])
+
+
+def _shift(c, a):
+    """Power coefficients (..., 4), highest first, of q(σ) = p(σ + a) for p with coefficients c."""
+    c3, c2, c1, c0 = c[..., 0], c[..., 1], c[..., 2], c[..., 3]
+    return np.stack([c3, 3 * c3 * a + c2, (3 * c3 * a + 2 * c2) * a + c1, ((c3 * a + c2) * a + c1) * a + c0],
+                    axis=-1)
+
+
+def end_pieces(S, A, defined, S_range, blend_length):
+    """Append the swept ends to a patch: the blend zones and the swept stretches beyond.
+
+    Parameters
+    ----------
+    S : ndarray, shape (n,)
+        Slice positions (the patch's knots).
+    A, defined : from :func:`longitudinal_coefficients`
+    S_range : (float, float)
+        Where the surface is defined (the track curve's range), m.
+    blend_length : (float, float)
+        Lengths ℓ of the blend zones (m).
+
+    Returns
+    -------
+    knots : ndarray, shape (K + 1,)
+    A : ndarray, shape (K, M, 4, 2)
+    defined : ndarray of bool, shape (K, M)
+    """
+    lo, hi = S_range
+    # value and slope in S of every column at the first and last slice, (M, 2)
+    h = S[-1] - S[-2]
+    last = A[-1]
+    ends = ((-1.0, blend_length[0], S[0], A[0][:, 3], A[0][:, 2], defined[0]),
+            (1.0, blend_length[1], S[-1],
+             ((last[:, 0] * h + last[:, 1]) * h + last[:, 2]) * h + last[:, 3],
+             (3 * last[:, 0] * h + 2 * last[:, 1]) * h + last[:, 2], defined[-1]))
+    unit = np.array([0.0, 0.0, 0.0, 1.0])
+    before, after = [], []                         # (left knot, coefficients (M, 4, 2), mask (M,))
+    for side, ell, S_e, c, d, mask in ends:
+        g = blend_polynomial(side, ell)                                  # in s = S − S_e
+        blend = c[:, None, :] * unit[None, :, None] + d[:, None, :] * g[None, :, None]
+        const = c[:, None, :] * unit[None, :, None]
+        if side < 0 and lo < S_e:
+            a = max(lo, S_e - ell)
+            if lo < a:
+                before.append((lo, const, mask))
+            # local σ = S − a, so s = σ + (a − S_e)
+            before.append((a, np.moveaxis(_shift(np.moveaxis(blend, 1, -1), a - S_e), -1, 1), mask))
+        elif side > 0 and hi > S_e:
+            b = min(hi, S_e + ell)
+            after.append((S_e, blend, mask))
+            if hi > b:
+                after.append((b, const, mask))
+    pieces = before + [(S[i], A[i], defined[i]) for i in range(S.size - 1)] + after
+    knots = np.array([k for k, _, _ in pieces] + [hi if after else S[-1]])
+    return knots, np.stack([p for _, p, _ in pieces]), np.stack([m for _, _, m in pieces])
+
+
+# --------------------------------------------------------------------- patch
+@dataclass(frozen=True)
+class PartsPatch:
+    """A parts-mode surface as a piecewise polynomial: B-splines in v, cubics in S.
+
+    The local point is p(v, S) = Σ_m c_m(S)·B_{m−1}(v), each coefficient c_m
+    a cubic in S on every piece [knots_i, knots_i+1].
+
+    Attributes
+    ----------
+    knots : ndarray, shape (K + 1,)
+        Piece boundaries in S (m): the slices, plus the ends' pieces.
+    A : ndarray, shape (K, N + 2, 4, 2)
+        Power coefficients of every column on every piece, highest first, in
+        σ = S − knots_i.
+    defined : ndarray of bool, shape (K, N + 2)
+        Column m present on piece i.
+    resampling : Resampling
+    lateral : ndarray, shape (n_slices, N + 2, 2)
+        Each slice's B-spline coefficients in v (:func:`lateral_coefficients`),
+        the data the columns interpolate in S; NaN where inactive.
+    longitudinal : str
+        The scheme in use.
+    sparse : ndarray of int
+        Intervals of the slices found sparse.
+    """
+
+    knots: np.ndarray
+    A: np.ndarray
+    defined: np.ndarray
+    resampling: Resampling
+    lateral: np.ndarray
+    longitudinal: str
+    sparse: np.ndarray
+
+    @property
+    def n_points(self):
+        return self.resampling.n_points
+
+    def locate_S(self, S):
+        """Piece i and local σ of S (flat, within the knots): (i, σ)."""
+        i = np.clip(np.searchsorted(self.knots, S, side="right") - 1, 0, self.knots.size - 2)
+        return i, S - self.knots[i]
+
+    def coefficients(self, i, sigma, cols, nu_S):
+        """Columns ``cols`` (..., 4) of the S-interpolant at (i, σ): shape (..., 4, 2)."""
+        a = self.A[i[..., None], cols]                  # (..., 4, 4 powers, 2)
+        s = sigma[..., None, None]
+        if nu_S == 0:
+            return ((a[..., 0, :] * s + a[..., 1, :]) * s + a[..., 2, :]) * s + a[..., 3, :]
+        if nu_S == 1:
+            return (3 * a[..., 0, :] * s + 2 * a[..., 1, :]) * s + a[..., 2, :]
+        if nu_S == 2:
+            return 6 * a[..., 0, :] * s + 2 * a[..., 1, :]
+        raise DomainError(f"derivative order {nu_S} in S is not available", fix="use 0, 1 or 2")
+
+
+def evaluate(patch, v, S, nu_v=0, nu_S=0):
+    """Local (y, z) of a patch at lateral parameter v and position S, or a derivative.
+
+    Parameters
+    ----------
+    patch : PartsPatch
+    v, S : ndarray, shape (Q,)
+        Resampled-point index (real, 0 … N−1) and track position (m, within
+        the knots).
+    nu_v, nu_S : int
+        Derivative orders (each 0, 1 or 2).
+
+    Returns
+    -------
+    ndarray, shape (Q, 2)
+        NaN where undefined (a part absent).
+    """
+    return jet(patch, v, S, nu_v, nu_S, orders=((nu_v, nu_S),))[:, 0, 0]
+
+
+def jet(patch, v, S, nv, nS, orders=None):
+    """All derivatives of a patch up to order (nv, nS) in one pass.
+
+    Returns
+    -------
+    ndarray, shape (Q, nv + 1, nS + 1, 2)
+        J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b; NaN where undefined. With
+        ``orders`` (pairs (a, b)) only those are computed, in a (Q, 1, 1, 2) array.
+    """
+    i, s = patch.locate_S(S)
+    j = np.clip(np.floor(v).astype(int), 0, patch.n_points - 2)
+    cols = j[:, None] + np.arange(4)
+    a = patch.A[i[:, None], cols]                      # (Q, 4 cols, 4 powers, 2)
+    s = s[:, None, None]
+    horner = (lambda: ((a[:, :, 0] * s + a[:, :, 1]) * s + a[:, :, 2]) * s + a[:, :, 3],
+              lambda: (3 * a[:, :, 0] * s + 2 * a[:, :, 1]) * s + a[:, :, 2],
+              lambda: 6 * a[:, :, 0] * s + 2 * a[:, :, 1])
+    u = v - j
+    pairs = orders or [(p, q) for p in range(nv + 1) for q in range(nS + 1)]
+    if any(p > 2 or q > 2 for p, q in pairs):
+        raise DomainError("derivative orders above 2 are not available", fix="use 0, 1 or 2")
+    c = {q: horner[q]() for q in {q for _, q in pairs}}
+    w = {p: uniform_weights(u, p) for p in {p for p, _ in pairs}}
+    shape = (S.size, 1, 1, 2) if orders else (S.size, nv + 1, nS + 1, 2)
+    out = np.empty(shape)
+    for k, (p, q) in enumerate(pairs):
+        val = np.einsum("qa,qac->qc", w[p], c[q])
+        if orders:
+            out[:, 0, 0] = val
+        else:
+            out[:, p, q] = val
+    ok = np.all(patch.defined[i[:, None], cols], axis=-1)
+    out[~ok] = np.nan
+    return out
+
+
+def build_patch(slices, *, ds, longitudinal, approximate, ratio_limit, ends, S_range, blend_length):
+    """Build the :class:`PartsPatch` of a slice set (steps 1–5 and the ends).
+
+    Parameters
+    ----------
+    slices : SliceSet
+    ds : float
+        Resampling step (m).
+    longitudinal : {None, "not-a-knot", "adaptive", "pchip"}
+        None chooses (module docstring), with a warning when it goes adaptive.
+    approximate : bool
+    ratio_limit : float
+    ends : {"sweep", "error"}
+    S_range : (float, float)
+        The surface's S range; pieces are appended out to it for ``"sweep"``.
+    blend_length : (float, float)
+
+    Warns
+    -----
+    SwitchSurfWarning
+        When the default goes adaptive, and when runs of 2–3 slices use PCHIP.
+    """
+    res = resample(slices, ds)
+    C, has = lateral_coefficients(res)
+    S = slices.S
+    sparse = sparse_intervals(S, ratio_limit)
+    scheme = longitudinal
+    if scheme is None:
+        scheme = "adaptive" if sparse.size else "not-a-knot"
+        if sparse.size and not approximate:
+            h = np.diff(S)
+            listed = ", ".join(f"[{S[i]:.5g}, {S[i + 1]:.5g}] m ({h[i]:.3g} m)" for i in sparse[:6])
+            warnings.warn(f"{slices.path or 'slices'}: slice spacing ratio above {ratio_limit:g} at "
+                          f"interval(s) {listed}; a not-a-knot spline would overshoot there, so the adaptive "
+                          "(no-overshoot) longitudinal scheme is used; pass longitudinal='not-a-knot' for "
+                          "the published scheme", SwitchSurfWarning, stacklevel=4)
+    A, defined, short = longitudinal_coefficients(S, C, has, scheme=scheme, approximate=approximate,
+                                                  ratio_limit=ratio_limit, strict=longitudinal == "not-a-knot",
+                                                  path=slices.path)
+    if short:
+        listed = ", ".join(f"slices {a}..{b}" for a, b in sorted(set(short))[:6])
+        warnings.warn(f"{slices.path or 'slices'}: coefficient runs of 2-3 slices ({listed}) are too "
+                      "short for a not-a-knot spline and use PCHIP in S", SwitchSurfWarning, stacklevel=4)
+    knots = S
+    if ends == "sweep":
+        knots, A, defined = end_pieces(S, A, defined, S_range, blend_length)
+    return PartsPatch(knots=np.asarray(knots, dtype=float), A=A, defined=defined, resampling=res, lateral=C,
+                      longitudinal=scheme, sparse=sparse)

@@ -1,0 +1,251 @@
+"""The switch surface: skinning of profile sections along a track curve (thesis ch. 3).
+
+Inside segment j of every section, a parameter t ∈ [0, 1] picks the same
+relative place (thesis §3.3):
+
+    y_k(t) = (1 − t)·y_start,k + t·y_end,k,        z_k(t) = z_k(y_k(t)),
+
+and for fixed t a longitudinal spline in S through (S_k, y_k(t)) and
+(S_k, z_k(t)) gives the local point p(t, S) = (y, z) at any S. The global
+point is r(t, S) = R(S) + A(S)·[0, y, z]ᵀ, with
+
+    r_t = A·[0, y_t, z_t],
+    r_S = R′ + A′·[0, y, z] + A·[0, y_S, z_S],
+
+and the unit normal ±(r_S × r_t)/|r_S × r_t|, oriented away from the rail
+material (upwards in the track frame on the running surface). The segment
+surfaces share their boundary curves (t = 1 of segment j is t = 0 of j + 1
+on every section), so the complete surface (thesis §3.4, Fig. 17) is
+continuous; its tangent plane may kink across a join, which
+:meth:`SwitchSurface.join_creases` measures.
+
+Beyond the thesis
+-----------------
+- ``parameterisation="arc-length"`` places t by arc length along each
+  section's segment instead of linearly in y.
+- ``ends="sweep"`` continues the surface beyond the first and last section
+  as the swept end profile (see :class:`SwitchSurface`, Notes), C¹ in S at the
+  junction; ``ends="error"`` refuses S outside the sections.
+- Principal curvatures and directions, and the height z(S, y) at a lateral
+  position, for contact search.
+
+Evaluation is exact and vectorised (:mod:`switchsurf.surfaces.skinning`);
+:meth:`SwitchSurface.literal_point` is the slow literal reading of §3.3 kept
+as the reference the fast path is tested against.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import SegmentationError, SurfaceError
+from ..segments import check_segment_counts, segment_name
+from ..splines import MIN_NODES, check_kind, is_linear, make_spline
+from . import skinning as ev
+from .base import ENDS, S_SLACK, RunningSurface
+
+__all__ = ["SwitchSurface"]
+
+
+class SwitchSurface(RunningSurface):
+    """Running surface of a switch skinned from profile sections (thesis ch. 3).
+
+    Parameters
+    ----------
+    curve : TrackCurve
+        The track curve the sections are placed on (usually ``track.right``
+        or ``track.left``); R(S) and A(S) come from it.
+    sections : sequence of ProfileSection
+        At least as many as the longitudinal spline needs
+        (:data:`switchsurf.splines.MIN_NODES`), all with the same number of
+        segments, at distinct S inside the curve. They are used in order of
+        S. A section whose ``curve`` names a different curve than
+        ``curve.name`` is refused.
+    longitudinal : str
+        Spline kind in S through the section nodes (any name of
+        :data:`switchsurf.splines.SPLINE_KINDS`). ``"cubic"`` (not-a-knot,
+        default) is C² but may overshoot between unevenly varying sections;
+        ``"pchip"`` never overshoots but is only C¹ and not linear in the
+        data; ``"cubic-clamped"`` has dp/dS = 0 at the first and last
+        section, so it meets the swept ends without a blend; ``"smoothing"``
+        needs a fixed ``lam`` and does not pass through the sections.
+    parameterisation : {"y-linear", "arc-length"}
+        How t places the section nodes: linearly in y (thesis §3.3), or by
+        arc length along the section's segment.
+    ends : {"sweep", "error"}
+        What the surface is beyond the first and last section.
+    lam : float, optional
+        Smoothing parameter of ``longitudinal="smoothing"`` (required there).
+    blend_length : float or (float, float), optional
+        Length (m) of the blend zones of ``ends="sweep"``, before the first and
+        after the last section; default the first and last section spacing.
+
+    Notes
+    -----
+    **Evaluators.** For a longitudinal scheme linear in its data the local
+    point is Σ_k L_k(S)·C_k(t) with cardinal functions L_k (the spline of
+    the k-th unit vector); with the y-linear parameterisation this is
+    re-expressed once as an exact tensor-product piecewise polynomial on the
+    union of all sections' profile knots (:class:`~switchsurf.surfaces.skinning.TensorPatch`),
+    evaluated in O(1) per query. PCHIP, Akima and makima are not linear in
+    the data; their node slopes are evaluated per query by scipy's own
+    formulas with t-derivatives carried through them
+    (:func:`~switchsurf.surfaces.skinning.hermite_local`). Both are exact (agree with
+    :meth:`literal_point` to rounding).
+
+    **Swept ends** (``ends="sweep"``): the C¹ blend into the end profile,
+    then its sweep along the track curve, as every running surface means it
+    (:mod:`switchsurf.surfaces.base`). For interpolating schemes the end
+    profile is the end section itself.
+    """
+
+    def __init__(self, curve, sections, longitudinal="cubic", parameterisation="y-linear",
+                 ends="sweep", *, lam=None, blend_length=None):
+        check_kind(longitudinal, error=SurfaceError, what="longitudinal spline")
+        if parameterisation not in ("y-linear", "arc-length"):
+            raise SurfaceError(f"unknown parameterisation {parameterisation!r}",
+                               fix="use 'y-linear' (thesis) or 'arc-length'")
+        if ends not in ENDS:
+            raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
+        if longitudinal == "smoothing" and lam is None:
+            raise SurfaceError("longitudinal 'smoothing' needs a fixed smoothing parameter lam",
+                               fix="give lam=... (>= 0); choosing lam per t by cross-validation "
+                                   "would make the surface depend non-linearly on the sections")
+        sections = list(sections)
+        self._check_curve(curve, sections)
+        order = np.argsort([float(s.S) for s in sections], kind="stable")
+        sections = [sections[i] for i in order]
+        S_k = np.array([float(s.S) for s in sections])
+        self._check_positions(curve, S_k, longitudinal)
+        ends_arr = self._check_segments(sections)
+        # orientation: y_end > y_start makes r_S × r_t point up (see normal)
+        orient = np.where(np.median(ends_arr[:, :, 1] - ends_arr[:, :, 0], axis=0) > 0, 1.0, -1.0)
+        self._init_surface(curve, S_k, ends, blend_length, orient)
+        self.sections = tuple(sections)
+        self.longitudinal = longitudinal
+        self.parameterisation = parameterisation
+        self.lam = lam
+        self.segment_ends = ends_arr          # (n, m, 2)
+        self.segment_ends.setflags(write=False)
+        self._stack = ev.SectionStack([s.pp for s in sections], ends_arr, parameterisation)
+        self._linear = is_linear(longitudinal, lam)
+        self._patch = None
+        if self._linear:
+            self._cardinal = make_spline(S_k, np.eye(S_k.size), longitudinal, lam=lam, error=SurfaceError)
+            if parameterisation == "y-linear":
+                self._patch = ev.TensorPatch(self._stack, self._cardinal)
+
+    # ------------------------------------------------------------ validation
+    @staticmethod
+    def _check_curve(curve, sections):
+        if not sections:
+            raise SurfaceError("no profile sections given", fix="pass the sections read from a profile file")
+        name = getattr(curve, "name", None)
+        wrong = [(i, s) for i, s in enumerate(sections)
+                 if name is not None and getattr(s, "curve", None) is not None and s.curve != name]
+        if wrong:
+            if len(wrong) == len(sections) and len({s.curve for _, s in wrong}) == 1:
+                listing = f"all {len(sections)} sections belong to the {wrong[0][1].curve} curve"
+            else:
+                listing = "; ".join(f"section {i} at S = {float(s.S):.6g} m belongs to the {s.curve} curve"
+                                    for i, s in wrong)
+            raise SurfaceError(f"sections of a different track curve than the {name} curve: {listing}",
+                               section=wrong[0][0], S=float(wrong[0][1].S),
+                               fix=f"use the track's {wrong[0][1].curve} curve for these sections, "
+                                   "or the sections measured on this curve")
+
+    @staticmethod
+    def _check_positions(curve, S_k, longitudinal):
+        need = MIN_NODES[longitudinal]
+        if S_k.size < need:
+            raise SurfaceError(f"longitudinal {longitudinal!r} spline needs at least {need} sections, "
+                               f"got {S_k.size}",
+                               fix="add sections or choose a scheme that needs fewer, such as 'linear'")
+        if not np.all(np.isfinite(S_k)):
+            raise SurfaceError("a section position S is NaN or infinite", fix="repair the section positions")
+        dup = np.flatnonzero(np.diff(S_k) == 0)
+        if dup.size:
+            raise SurfaceError(f"two sections at the same position S = {S_k[dup[0]]:.6g} m",
+                               S=float(S_k[dup[0]]), fix="remove the duplicate or correct its S")
+        lo, hi = curve.S_range
+        out = (S_k < lo - S_SLACK) | (S_k > hi + S_SLACK)
+        if np.any(out):
+            i = int(np.argmax(out))
+            raise SurfaceError(f"section at S = {S_k[i]:.6g} m lies outside the track curve "
+                               f"[{lo:.6g}, {hi:.6g}] m", section=i, S=float(S_k[i]),
+                               fix="check the section positions and the track curve")
+
+    @staticmethod
+    def _check_segments(sections):
+        # every section splits into the same number of segments (thesis ch. 2.5)
+        m = int(check_segment_counts(sections))
+        ends = np.array([[s.segment_ends(j) for j in range(m)] for s in sections], dtype=float)
+        if m > 1:
+            gap = np.abs(ends[:, 1:, 0] - ends[:, :-1, 1])
+            if np.any(gap > 0):
+                i, j = np.unravel_index(int(np.argmax(gap)), gap.shape)
+                raise SegmentationError(
+                    f"segment {segment_name(j)} ends at y = {ends[i, j, 1]:.9g} m but segment "
+                    f"{segment_name(j + 1)} starts at y = {ends[i, j + 1, 0]:.9g} m",
+                    section=int(i), S=float(sections[i].S),
+                    fix="segments must share their breakpoints")
+        width = ends[:, :, 1] - ends[:, :, 0]
+        sign = np.sign(width)
+        flip = (sign != sign[:1]) | (width == 0)
+        if np.any(flip):
+            i, j = np.argwhere(flip)[0]
+            raise SegmentationError(
+                f"segment {segment_name(j)} of section {i} runs the other way or has zero width "
+                f"(y from {ends[i, j, 0]:.9g} to {ends[i, j, 1]:.9g} m) compared with section 0",
+                section=int(i), S=float(sections[i].S),
+                fix="number the segments of every section from the same side")
+        return ends
+
+    # --------------------------------------------------------------- domain
+    @property
+    def n_segments(self):
+        """Number of segments of every section (3 in the thesis)."""
+        return self.segment_ends.shape[1]
+
+    # ------------------------------------------------------------- kernels
+    def _kernel(self, seg, t, S, nt, nS):
+        """Local derivatives between the sections, shape (Q, nt + 1, nS + 1, 2)."""
+        if self._patch is not None:
+            return self._patch.evaluate(seg, t, S, nt, nS)
+        if self._linear:
+            return ev.cardinal_local(self._stack, self._cardinal, seg, t, S, nt, nS)
+        return ev.hermite_local(self.longitudinal, self._stack, self.S_sections, seg, t, S, nt, nS)
+
+    def _local(self, seg, t, S, nt, nS):
+        """Local derivatives D[q, a, b, c] = ∂^(a+b) p_c/∂t^a ∂S^b, swept ends included."""
+        return self._with_end_blends(self._kernel, seg, t, S, nt, nS)
+
+    #: Thesis mode refuses a height beyond the rail's lateral extent.
+    _height_missing = "raise"
+
+    # ------------------------------------------------------------ reference
+    def literal_point(self, segment, t, S, local=False):
+        """The thesis's procedure, literally, per query (slow reference).
+
+        For each query: y_k(t) and z_k(t) on every section; fit the
+        longitudinal splines through (S_k, y_k(t)) and (S_k, z_k(t)); evaluate
+        them at S; place the result with the track frame (thesis §3.3). Only
+        between the first and last section.
+
+        Returns
+        -------
+        ndarray, shape (..., 3), or (..., 2) with ``local=True``
+        """
+        from .literal import literal_local
+
+        seg, t, S, shape = self._prepare(segment, t, S)
+        p = literal_local(self, seg, t, S)
+        if local:
+            return p.reshape(shape + (2,))
+        return self.curve.to_global(S, p[:, 0], p[:, 1]).reshape(shape + (3,))
+
+    def __repr__(self):
+        return (f"SwitchSurface({self.n_sections} sections, {self.n_segments} segments, "
+                f"S = {self.S_sections[0]:.4g}..{self.S_sections[-1]:.4g} m, "
+                f"longitudinal={self.longitudinal!r}, parameterisation={self.parameterisation!r}, "
+                f"ends={self.ends!r})")

@@ -1,0 +1,43 @@
+"""The course's plain analysis functions (no ipywidgets needed)."""
+
+import numpy as np
+import pytest
+
+import switchsurf as ss
+from switchsurf.course import analysis
+
+
+def brute_overshoot(sec, k=200):
+    """Overshoot by dense sampling of every node interval (the slow reference)."""
+    worst = 0.0
+    zn = np.asarray(sec.z)
+    for i in range(sec.y.size - 1):
+        yy = np.linspace(sec.y[i], sec.y[i + 1], k)[1:-1]
+        zz = sec(yy)
+        worst = max(worst, zz.max() - max(zn[i], zn[i + 1]), min(zn[i], zn[i + 1]) - zz.min())
+    return worst
+
+
+def test_profile_overshoot_of_a_known_ringing_spline():
+    # a step sampled at 0, 1, 2, 3, 4: the not-a-knot cubic rings, pchip does not
+    sec = ss.ProfileSection(0.0, [0, 1, 2, 3, 4, 5], [0, 0, 0, 1, 1, 1])
+    over, _ = analysis.profile_overshoot(sec, per_interval=400)
+    assert over == pytest.approx(brute_overshoot(sec, 2000), rel=1e-3)
+    assert over > 0.01
+    assert analysis.profile_overshoot(sec.with_spline("pchip"))[0] <= 1e-15
+
+
+@pytest.fixture(scope="module")
+def demo_switch():
+    return ss.demo.load()
+
+
+def test_spline_choice_numbers_against_direct_checks(demo_switch):
+    track, sections = demo_switch
+    reference = ss.SwitchSurface(track.right, sections)
+    ref = analysis.spline_choice_numbers(track.right, sections, reference=reference)
+    assert ref["ok"] and ref["normal_change"] == 0 and ref["height_change"] == 0 and ref["curvature_change"] == 0
+    assert ref["normal_jump"] < 1e-6                      # cubic in S: C², no jump across a section
+    # a profile kind without curvature cannot be segmented: reported, not raised
+    bad = analysis.spline_choice_numbers(track.right, sections, profile="linear")
+    assert not bad["ok"] and "zero everywhere" in bad["error"]
