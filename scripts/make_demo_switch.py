@@ -7,8 +7,9 @@ on fixed grids, and node values are rounded to 0.1 µm before writing.
 
 Files (native ``switchsurf-profiles`` format, right rail, y and z in mm):
 
-- ``demo_switch.csv``: eight sections of the switch at right-rail
-  S = 4.0 … 26.0 m, over the zone where the blade rises;
+- ``demo_switch.csv``: nine sections of the switch at right-rail
+  S = 3.0 … 26.0 m: the first at the blade's toe (S = 3 m, where the tip is
+  thin and low), the others over the zone where the blade rises;
 - ``demo_incoming.csv``: the stock rail alone at S = 2 m, before the toe,
   at the lateral place y = −5 mm where the sections continue it;
 - ``demo_outgoing.csv``: the blade alone at full height and width at
@@ -90,7 +91,7 @@ SPACING = 0.5 * MM         # sampling along the arc
 FLANK = 12.0 * MM          # flank kept below each R13 corner (hidden parts)
 BIG_DROP = 1.0             # m: "no material here"
 
-S_SECTIONS = (4.0, 6.5, 9.0, 11.5, 14.5, 17.5, 21.5, 26.0)
+S_SECTIONS = (S_TOE, 4.0, 6.5, 9.0, 11.5, 14.5, 17.5, 21.5, 26.0)   # the toe first
 S_INCOMING, S_OUTGOING = 2.0, 28.0
 
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from scipy import interpolate
 
+import switchsurf as ss
 from switchsurf import check_segment_counts, rail_head, read_profiles
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -30,9 +31,9 @@ def test_generator_reproduces_the_files_byte_for_byte(tmp_path):
 
 
 def test_layout_along_the_right_rail(sections):
-    assert len(sections) == 8
+    assert len(sections) == 9
     S = [s.S for s in sections]
-    assert S[0] >= 4.0 and S[-1] <= 26.0 and np.all(np.diff(S) > 0)
+    assert S[0] == ss.demo.TOE == 3.0 and S[-1] <= 26.0 and np.all(np.diff(S) > 0)
     assert all(s.curve == "right" for s in sections)
     (inc,) = read_profiles(DATA / "demo_incoming.csv")
     (out,) = read_profiles(DATA / "demo_outgoing.csv")

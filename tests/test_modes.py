@@ -36,7 +36,7 @@ def _grid(thesis, dS, dy):
 
 def test_slices_of_the_demo_keep_side_nodes_and_breakpoints(demo_modes):
     _, sections, sl, _ = demo_modes
-    assert sl.n_slices == 8 and sl.n_parts == 3 and sl.side == "right"
+    assert sl.n_slices == 9 and sl.n_parts == 3 and sl.side == "right"
     np.testing.assert_array_equal(sl.S, [s.S for s in sections])
     for k, sec in enumerate(sections):
         pts = sl.profiles[k]
@@ -59,7 +59,7 @@ def test_parts_are_the_segments_on_the_same_curve(demo_modes):
             ends = surf.local_point(p, np.array([0.0, 1.0]), sec.S)
             np.testing.assert_allclose(ends[:, 0], sec.segment_ends(p), rtol=0, atol=1e-12)
     # same global placement: a point of the section maps to the same place in both modes
-    S = sections[3].S
+    S = sections[4].S
     seg, t = thesis.locate(S, 0.01)
     z = surf.height(S, 0.01)
     np.testing.assert_allclose(thesis.point(seg, t, S), track.right.to_global(S, 0.01, z), atol=2e-6)

@@ -44,7 +44,7 @@ def test_build_slices_on_a_track_curve(tmp_path, capsys):
     assert main(["build-slices", str(tmp_path / "demo.slcs"), "--track", str(track_path()), "--curve", "right",
                  "--out", str(out), "--n-t", "4", "--n-S", "9"]) == 0
     text = capsys.readouterr().out
-    assert "3 parts" in text and "8 slices on the right curve" in text and "left out" not in text
+    assert "3 parts" in text and "9 slices on the right curve" in text and "left out" not in text
     v = np.array([[float(x) for x in line.split()[1:]] for line in out.read_text().splitlines()
                   if line.startswith("v ")])
     assert v.shape == (3 * 9 * 4, 3)

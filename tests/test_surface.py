@@ -1,6 +1,8 @@
 """SwitchSurface against independent truth: the literal thesis procedure, closed forms,
 data the cubic spline reproduces exactly, and finite differences (thesis ch. 3.3-3.4)."""
 
+import zlib
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -211,7 +213,8 @@ def smooth_queries(surface, rng, Q, delta):
 @pytest.mark.parametrize("longitudinal", LONGITUDINAL)
 def test_derivatives_match_central_differences(longitudinal, profile):
     s = make(longitudinal, profile)
-    rng = np.random.default_rng(hash((longitudinal, profile)) % 2**32)
+    # a seed of its own per case, the same in every run (str hashes differ between processes)
+    rng = np.random.default_rng(zlib.crc32(f"{longitudinal}/{profile}".encode()))
     h, h2 = 1e-6, 2e-6
     seg, t, S = smooth_queries(s, rng, 12, 1e-4)
     e = s.evaluate(seg, t, S, second=True)

@@ -38,8 +38,8 @@ def test_surface_demo_writes_figures_and_mesh(tmp_path):
 
     track, sections = demo.load()
     out = surface_demo(tmp_path, track, sections, n_t=5, n_S=21)
-    assert out["n_segments"] == 3 and out["n_sections"] == 8
-    assert out["S_sections"] == (4.0, 26.0)
+    assert out["n_segments"] == 3 and out["n_sections"] == 9
+    assert out["S_sections"] == (3.0, 26.0)
     assert 0 < out["max_crease_deg"] < 10 and out["points_per_second"] > 0
     names = {p.name for p in out["files"].values()}
     assert {"fig17_complete_surface.png", "fig14_segment_I.png", "fig15_segment_II.png",

@@ -89,8 +89,8 @@ def test_profile_widget_follows_section_and_kind(demo_switch):
     _, sections = demo_switch
     w = widgets.profile_widget(sections)
     assert all(c.continuous_update is False for c in w.controls.values() if hasattr(c, "continuous_update"))
-    res = w.set(section=4, kind="pchip")
-    sec = sections[4]
+    res = w.set(section=5, kind="pchip")
+    sec = sections[5]
     assert res["S"] == sec.S and res["n_nodes"] == sec.y.size and res["kind"] == "pchip"
     pchip = sec.with_spline("pchip")
     # the drawn curve is the pchip spline; scipy's PchipInterpolator is the independent truth
@@ -112,16 +112,16 @@ def test_segments_widget_noise_and_suppression(demo_switch):
     _, sections = demo_switch
     w = widgets.segments_widget(sections)
     assert all(c.continuous_update is False for c in w.controls.values() if hasattr(c, "continuous_update"))
-    res = w.set(section=3)
-    np.testing.assert_allclose(res["breakpoints"], sections[3].breakpoints, atol=0)
+    res = w.set(section=4)
+    np.testing.assert_allclose(res["breakpoints"], sections[4].breakpoints, atol=0)
     assert res["n_segments"] == 3 and list(res["signs"]) == [-1, 1, -1]
     # the literal rule counts every sign change: one more segment than changes
     res = w.set(min_width_mm=0.0, curvature_threshold=0.0)
     assert res["n_segments"] == res["raw_sign_changes"].size + 1
     # noise: the same seeded noise as numpy's default_rng(0), and the raw changes are those of that profile
     res = w.set(noise_um=5.0, min_width_mm=1.0, curvature_threshold=0.5)
-    z = np.asarray(sections[3].z) + 5e-6 * np.random.default_rng(0).standard_normal(sections[3].y.size)
-    ref = ss.ProfileSection(sections[3].S, sections[3].y, z, curve="right")
+    z = np.asarray(sections[4].z) + 5e-6 * np.random.default_rng(0).standard_normal(sections[4].y.size)
+    ref = ss.ProfileSection(sections[4].S, sections[4].y, z, curve="right")
     np.testing.assert_allclose(res["raw_sign_changes"], ss.sign_changes(ref.pp, ref.y[0], ref.y[-1]), atol=0)
     assert res["raw_sign_changes"].size > 50 and res["n_segments"] > 3
     # every kept breakpoint is one of the raw sign changes
@@ -130,7 +130,7 @@ def test_segments_widget_noise_and_suppression(demo_switch):
     # suppression restores the three segments, close to the clean breakpoints
     res = w.set(min_width_mm=4.0)
     assert res["n_segments"] == 3
-    np.testing.assert_allclose(res["breakpoints"], sections[3].breakpoints, atol=0.2e-3)
+    np.testing.assert_allclose(res["breakpoints"], sections[4].breakpoints, atol=0.2e-3)
     res = w.set(min_width_mm=0.0, curvature_threshold=0.0, spline="smoothing")
     assert res["n_segments"] == 3
 
@@ -209,7 +209,7 @@ def test_spline_choice_widget_against_direct_checks(demo_switch, demo_surface):
     # a linear longitudinal spline: the height at a section is that of the section itself
     row = w.set(longitudinal="linear")
     surf = row["surface"]
-    sec = sections[4]
+    sec = sections[5]
     yy = np.linspace(sec.segment_ends(0)[1], sec.segment_ends(0)[0], 7)
     np.testing.assert_allclose(surf.height(sec.S, yy), sec(yy), rtol=0, atol=1e-12)
     assert row["normal_jump"] > 1e-5                      # C⁰ in S: the normal kinks at the sections

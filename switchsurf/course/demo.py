@@ -13,8 +13,14 @@ import numpy as np
 
 from ..segments import segment_name
 
-__all__ = ["load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path", "contact_path",
+__all__ = ["TOE", "load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
+           "contact_path",
            "track_summary", "run"]
+
+
+#: S (m, along the right rail) of the blade's toe, where the switch blade begins:
+#: the first of the demo sections, where the blade tip is 5 mm wide and 6 mm low.
+TOE = 3.0
 
 
 def _data(name):
@@ -37,7 +43,7 @@ def contact_path(name=""):
 
 
 def load_sections(spline="cubic", **options):
-    """The demo switch's profile sections (right rail, S = 4 … 26 m).
+    """The demo switch's profile sections (right rail, S = 3 … 26 m, the first at the toe :data:`TOE`).
 
     ``spline`` and ``options`` are passed to :func:`~switchsurf.read_profiles`.
     """
@@ -144,7 +150,7 @@ def run(out_dir="demo-output"):
     from .demo_figures import surface_demo
 
     # first: it times the sections' segmentation, which printing them would do
-    numbers = surface_demo(out, track, sections)
+    numbers = surface_demo(out, track, sections, ends=load_end_profiles())
     _print_sections(sections)
     fig = plotting.plot_sections(sections, offset=-6e-3)
     written["sections"] = out / "sections_segments.png"
@@ -154,7 +160,12 @@ def run(out_dir="demo-output"):
     print(f"demo switch surface on the {sections[0].curve} rail")
     print(f"  segments             {numbers['n_segments']} (I blade crown, II valley, III stock-rail crown)")
     print(f"  S range              {lo:.3f} … {hi:.3f} m (sections {numbers['S_sections'][0]:.2f} … "
-          f"{numbers['S_sections'][1]:.2f} m, swept ends beyond)")
+          f"{numbers['S_sections'][1]:.2f} m, the first at the blade's toe)")
+    for which in ("incoming", "outgoing"):
+        S_p, mapping = numbers[which]
+        swept, complete = numbers["end_misfit_mm"][S_p]
+        print(f"  {which:20s} rail at S = {S_p:.2f} m continues segment {', '.join(map(segment_name, mapping))}; "
+              f"the surface there misses it by {complete:.1e} mm (the end section swept: {swept:.2f} mm)")
     print(f"  largest join crease  {numbers['max_crease_deg']:.2f}° between "
           f"{segment_name(numbers['crease_join'])} and {segment_name(numbers['crease_join'] + 1)} at S = {numbers['crease_S']:.2f} m")
     print(f"  build                {1000 * numbers['build_seconds']:.1f} ms "

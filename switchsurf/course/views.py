@@ -190,7 +190,7 @@ def show_profile(sections, section=0, kind="cubic", samples=1500):
             "max_from_cubic": dev, "node_residual": resid, "y": yy, "z": zz, "figure": fig}
 
 
-def show_segments(sections, section=3, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
+def show_segments(sections, section=4, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
                   spline="cubic", lam=1e-8, seed=0, samples=3000):
     """z'' of one section, its sign, and the segments it gives (thesis ch. 2.5, Fig. 11).
 

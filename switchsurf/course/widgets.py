@@ -258,7 +258,7 @@ def profile_widget(sections, section=0, kind="cubic"):
     )
 
 
-def segments_widget(sections, section=3, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
+def segments_widget(sections, section=4, noise_um=0.0, min_width_mm=1.0, curvature_threshold=0.5,
                     spline="cubic"):
     """Controls for the section, the noise and the suppression thresholds (thesis Fig. 11)."""
     return Interactive(
