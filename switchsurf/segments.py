@@ -74,6 +74,7 @@ __all__ = [
     "check_segment_counts",
     "ROMAN",
     "segment_name",
+    "continuing_segments",
 ]
 
 DEFAULT_MIN_WIDTH = 1.0e-3
@@ -366,3 +367,95 @@ def check_segment_counts(sections, expected=None):
         fix="smooth noisy sections (spline='smoothing'), raise min_width or curvature_threshold, "
             "or give those sections explicit breakpoints",
     )
+
+
+def continuing_segments(end, section, given=None, *, what="incoming"):
+    """Which segments of the switch sections a plain-rail end profile continues.
+
+    An incoming (outgoing) profile — the plain rail a wheel arrives on
+    (leaves by) — has fewer segments than the switch sections: the incoming
+    stock rail is one crown, continued by the sections' stock-rail crown,
+    while the blade and the valley begin only at the toe. Segment i of the
+    end profile continues segment ``mapping[i]`` of the sections; the
+    sections' other segments begin (end) at the first (last) section.
+
+    Parameters
+    ----------
+    end : ProfileSection
+        The end profile.
+    section : ProfileSection
+        The switch section next to it (the first for an incoming profile,
+        the last for an outgoing one).
+    given : sequence of int or dict, optional
+        The mapping, explicitly: ``mapping[i]`` (or ``{i: j}``) is the
+        section segment continued by end segment i. Default: from the
+        geometry — each end segment continues the section segment of the same
+        curvature sign that it overlaps most in y.
+    what : {"incoming", "outgoing"}
+        For messages.
+
+    Returns
+    -------
+    tuple of int, one per end segment
+        Consecutive section segment numbers, increasing.
+
+    Raises
+    ------
+    SegmentationError
+        When an end segment overlaps no segment of the same sign, or the
+        mapping (given or found) is not one-to-one, in order and contiguous,
+        names a segment that does not exist, or pairs segments of opposite
+        curvature sign.
+    """
+    m_end, m = end.n_segments, section.n_segments
+    where = dict(section=what, S=float(end.S))
+    names = lambda idx: ", ".join(segment_name(j) for j in idx)  # noqa: E731
+    if given is None:
+        mapping = []
+        for i in range(m_end):
+            a, b = sorted(end.segment_ends(i))
+            best, overlap = None, 0.0
+            for j in range(m):
+                if section.segment_signs[j] != end.segment_signs[i]:
+                    continue
+                c, d = sorted(section.segment_ends(j))
+                o = min(b, d) - max(a, c)
+                if o > overlap:
+                    best, overlap = j, o
+            if best is None:
+                raise SegmentationError(
+                    f"segment {segment_name(i)} of the {what} profile (y = {1000 * a:.4g} .. {1000 * b:.4g} mm) "
+                    f"overlaps no segment of the same curvature sign of the section at S = {section.S:.6g} m",
+                    fix=f"give {what}_segments= explicitly (which section segment each {what} segment continues), "
+                        "or check that the profile lies on the same curve and lateral place", **where)
+            mapping.append(best)
+        how = "found from the geometry"
+    else:
+        if isinstance(given, dict):
+            if sorted(given) != list(range(m_end)):
+                raise SegmentationError(f"{what}_segments {given!r} must map every segment of the {what} profile "
+                                        f"(0 .. {m_end - 1}) to a section segment",
+                                        fix="give one section segment per end-profile segment", **where)
+            given = [given[i] for i in range(m_end)]
+        mapping = [int(j) for j in given]
+        how = "given"
+        if len(mapping) != m_end:
+            raise SegmentationError(f"{what}_segments {tuple(mapping)} names {len(mapping)} segment(s), but the "
+                                    f"{what} profile has {m_end}",
+                                    fix="give one section segment per end-profile segment", **where)
+        bad = [j for j in mapping if not 0 <= j < m]
+        if bad:
+            raise SegmentationError(f"{what}_segments {tuple(mapping)}: the sections have segments 0 .. {m - 1} "
+                                    f"({names(range(m))}), not {bad[0]}", fix="number segments from 0", **where)
+        wrong = [i for i, j in enumerate(mapping) if section.segment_signs[j] != end.segment_signs[i]]
+        if wrong:
+            i = wrong[0]
+            raise SegmentationError(f"{what}_segments {tuple(mapping)} pairs {what} segment {segment_name(i)} "
+                                    f"(z'' {'<' if end.segment_signs[i] < 0 else '>'} 0) with section segment "
+                                    f"{segment_name(mapping[i])} of the opposite curvature sign",
+                                    fix="pair crowns with crowns and valleys with valleys", **where)
+    if any(b != a + 1 for a, b in zip(mapping, mapping[1:])):
+        raise SegmentationError(f"the {what} profile's segments continue section segments {names(mapping)} "
+                                f"({how}); they must be consecutive and in order",
+                                fix=f"give {what}_segments= as consecutive, increasing segment numbers", **where)
+    return tuple(mapping)

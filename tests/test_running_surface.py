@@ -103,9 +103,9 @@ def test_ends_error_refuses_beyond_the_sections_in_both_modes():
     track, sections = ss.demo.load()
     for surf in (ss.SwitchSurface(track.right, sections, ends="error"),
                  ss.PartsSurface(ss.SliceSet.from_sections(sections), track.right, ends="error")):
-        assert surf.S_range == (4.0, 26.0)
+        assert surf.S_range == (3.0, 26.0)
         with pytest.raises(DomainError, match=r"outside the (sections|slices).*ends='error'"):
-            surf.height(3.0, 0.0)
+            surf.height(2.9, 0.0)
 
 
 def test_parts_without_a_curve_use_a_straight_reference_line():

@@ -150,9 +150,10 @@ def test_height_inverts_the_lateral_coordinate(longitudinal, parameterisation):
     assert np.abs(t2 - t)[inner].max() < 1e-9
 
 
-def test_height_outside_the_rail_is_refused(surf):
+def test_height_outside_the_rail_is_nan_and_locate_refuses_it(surf):
+    assert np.isnan(surf.height(10.0, 0.2))
     with pytest.raises(DomainError, match="beyond the surface"):
-        surf.height(10.0, 0.2)
+        surf.locate(10.0, 0.2)
 
 
 # --------------------------------------------------------- bad queries

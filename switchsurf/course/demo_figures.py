@@ -34,7 +34,7 @@ def evaluation_speed(surface, n=200_000, repeat=3, seed=0):
     return n / best
 
 
-def surface_demo(out_dir, track, sections, *, n_t=21, n_S=221):
+def surface_demo(out_dir, track, sections, *, ends=None, n_t=21, n_S=221):
     """Build the demo surface, write its figures and mesh, and return its key numbers.
 
     Parameters
@@ -45,6 +45,9 @@ def surface_demo(out_dir, track, sections, *, n_t=21, n_S=221):
         The demo track; the sections lie on ``track.right``.
     sections : sequence of ProfileSection
         The demo switch sections.
+    ends : (ProfileSection, ProfileSection), optional
+        The incoming and outgoing rail: the surface is then the complete
+        switch, blended into them.
     n_t, n_S : int
         Mesh resolution across each segment and along the track.
 
@@ -56,7 +59,10 @@ def surface_demo(out_dir, track, sections, *, n_t=21, n_S=221):
         with ``crease_join`` (0 = between I and II) and ``crease_S`` (m),
         ``build_seconds`` (the surface from segmented sections),
         ``segmentation_seconds`` (the sections' own first segmentation),
-        ``points_per_second`` (point + tangents + normal),
+        ``points_per_second`` (point + tangents + normal), with end
+        profiles ``incoming``/``outgoing`` (S, continued segments) and
+        ``end_misfit_mm`` (largest |height − profile| at each end profile:
+        the complete surface against the plain sweep of the end sections),
         and ``files`` (name -> path).
     """
     import matplotlib.pyplot as plt
@@ -70,8 +76,9 @@ def surface_demo(out_dir, track, sections, *, n_t=21, n_S=221):
     for sec in sections:
         sec.breakpoints                      # segmentation (profile module), computed once per section
     segmentation = time.perf_counter() - t0
+    incoming, outgoing = ends if ends is not None else (None, None)
     t0 = time.perf_counter()
-    surface = SwitchSurface(curve, sections)
+    surface = SwitchSurface(curve, sections, incoming=incoming, outgoing=outgoing)
     build = time.perf_counter() - t0
     angle, join, S_crease = surface.max_crease()
     speed = evaluation_speed(surface)
@@ -93,7 +100,21 @@ def surface_demo(out_dir, track, sections, *, n_t=21, n_S=221):
          "Sections placed along the track (thesis Fig. 12), interpolated nodes\n"
          "and the longitudinal splines fitted through them (Fig. 13)")
     files["mesh_obj"] = write_obj(out / "switch_surface.obj", surface_mesh(surface, n_t=n_t, n_S=n_S))
-    return {
+    extra = {}
+    if ends is not None:
+        from .plotting import plot_toe_region
+
+        save("complete_switch_toe", plot_toe_region(surface))
+        swept = SwitchSurface(curve, sections)
+        misfit = {}
+        for prof in ends:
+            y = np.linspace(prof.y[0], prof.y[-1], 1500)[1:-1]
+            with np.errstate(invalid="ignore"):
+                misfit[prof.S] = tuple(float(1000 * np.nanmax(np.abs(s.height(prof.S, y) - prof(y))))
+                                       for s in (swept, surface))
+        extra = {"incoming": (surface.incoming.S, surface.incoming.mapping),
+                 "outgoing": (surface.outgoing.S, surface.outgoing.mapping), "end_misfit_mm": misfit}
+    return extra | {
         "n_segments": surface.n_segments,
         "n_sections": surface.n_sections,
         "S_range": surface.S_range,

@@ -409,3 +409,66 @@ def plot_blend(surface, y, ax=None, *, n_S=600):
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small", ncol=2)
     return fig
+
+
+def plot_toe_region(surface, *, S=None, y=None, sections_at=None):
+    """The complete switch where the blade begins: heights from above, and cross-sections.
+
+    Left: z(S, y) over the toe region (blank where there is no material:
+    beyond the rail, and beside the stock rail before the toe). Right: the
+    cross-sections at a few S before, at and after the blade's toe.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+        A complete switch (thesis mode with ``incoming=``, or parts mode with
+        an incoming slice).
+    S : array_like, optional
+        Track positions of the plan view (m); default from the incoming
+        profile (or the first section less 1 m) to 3 m past the first section.
+    y : array_like, optional
+        Lateral positions (m); default the rail's width there.
+    sections_at : sequence of float, optional
+        Where to draw cross-sections (m); default half-way to the incoming
+        rail, just before, at and just after the first section, and 1 m on.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    S0 = float(surface.S_sections[0])
+    start = getattr(getattr(surface, "incoming", None), "S", None) or S0 - 1.0
+    if S is None:
+        S = np.linspace(max(start - 0.5, surface.S_range[0]), S0 + 3.0, 320)
+    if sections_at is None:
+        sections_at = (0.5 * (start + S0), S0 - 1e-3, S0, S0 + 0.2, S0 + 1.0)
+    if y is None:
+        b = surface.segment_boundaries(np.asarray(S))
+        y = np.linspace(np.nanmin(b) - 1e-3, np.nanmax(b) + 1e-3, 300)
+    S, y = np.asarray(S, dtype=float), np.asarray(y, dtype=float)
+    fig, (plan, cut) = plt.subplots(1, 2, figsize=(13, 4.2), layout="constrained",
+                                    gridspec_kw={"width_ratios": [1.3, 1]})
+    H = 1000 * surface.height(S[:, None], y[None, :])
+    im = plan.pcolormesh(S, 1000 * y, H.T, shading="auto", cmap="terrain")
+    fig.colorbar(im, ax=plan, label="z (mm)")
+    ends = [getattr(getattr(surface, k, None), "S", None) for k in ("incoming", "outgoing")]
+    for S_k in [*surface.S_sections, *(e for e in ends if e is not None)]:
+        if S[0] <= S_k <= S[-1]:
+            plan.axvline(S_k, color="k", lw=0.6, ls="--")
+    plan.set(xlabel="S (m)", ylabel="y (mm), to the left",
+             title="from above (dashed: sections and end profiles; blank: no material)")
+    colours = plt.get_cmap("viridis")(np.linspace(0, 0.9, len(sections_at)))
+    # the gauge side, where the blade begins: from a little inside the first section's blade crown
+    b0 = surface.segment_boundaries(S0)
+    edge = np.nanmax(b0) if np.nanmax(b0) > 0 else np.nanmin(b0)
+    lo_y, hi_y = sorted((edge - np.sign(edge) * 15e-3, edge + np.sign(edge) * 1e-3))
+    yy = np.linspace(lo_y, hi_y, 1200)
+    for Sv, colour in zip(sections_at, colours):
+        cut.plot(1000 * yy, 1000 * surface.height(Sv, yy), color=colour, lw=1.4, label=f"S = {Sv:.3f} m")
+    cut.set(aspect="equal", xlabel="y (mm), to the left", ylabel="z (mm)",
+            title="cross-sections on the gauge side, where the blade begins")
+    cut.grid(alpha=0.3)
+    cut.legend(fontsize="small")
+    return fig

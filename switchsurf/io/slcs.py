@@ -307,7 +307,7 @@ def write_slcs(path, slices, *, comment="slices written by switchsurf"):
         fh.write("\n".join(out))
 
 
-def read_slices(path, side="right", profile_scale=None):
+def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, False)):
     """Read a CONTACT slices file and its profiles into a :class:`SliceSet`.
 
     Parameters
@@ -320,6 +320,10 @@ def read_slices(path, side="right", profile_scale=None):
     profile_scale : float, optional
         mm per unit of plain-text profiles (1000: metres); default: guessed
         per file (metres when every coordinate lies within ±1).
+    plain_ends : (bool, bool)
+        The first (last) slice is a plain rail swept beyond it (the incoming
+        or outgoing rail of a switch); a slices file cannot say so itself
+        (:attr:`SliceSet.plain_ends`).
 
     Returns
     -------
@@ -375,7 +379,8 @@ def read_slices(path, side="right", profile_scale=None):
     feats = None if sf.features is None else np.where(sf.features < 0, np.nan, sf.features / 1000.0)
     out = SliceSet.from_arrays(sf.u / 1000.0, profiles, feats, side=side, u_intpol=sf.u_intpol, path=path,
                                files=files, lines=sf.slice_lines, feature_lines=sf.feature_lines,
-                               repairs=repairs, source=sf, kinks=sf.kinks, accels=sf.accels)
+                               repairs=repairs, source=sf, kinks=sf.kinks, accels=sf.accels,
+                               plain_ends=plain_ends)
     if repairs:
         warnings.warn(f"{path}: " + "; ".join(repairs), SwitchSurfWarning, stacklevel=2)
     return out

@@ -145,7 +145,7 @@ class RunningSurface:
     _section_noun = "sections"
 
     # ------------------------------------------------------------ set-up
-    def _init_surface(self, curve, S_sections, ends, blend_length, orientation):
+    def _init_surface(self, curve, S_sections, ends, blend_length, orientation, S_ends=None):
         """Store what the base needs; check ``ends`` and ``blend_length``.
 
         Parameters
@@ -157,6 +157,9 @@ class RunningSurface:
             None: the first and last section spacing.
         orientation : array_like, shape (n_segments,)
             ±1 per segment: the normal is orientation·(r_S × r_t)/|…|.
+        S_ends : (float, float), optional
+            Where the surface's data begin and end: the first and last
+            section, or the incoming and outgoing profiles beyond them.
         """
         if ends not in ENDS:
             raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
@@ -173,6 +176,7 @@ class RunningSurface:
         self.ends = ends
         self.blend_length = (float(ell[0]), float(ell[1]))
         self._orient = np.asarray(orientation, dtype=float)
+        self.S_ends = (float(S_k[0]), float(S_k[-1])) if S_ends is None else tuple(map(float, S_ends))
 
     # --------------------------------------------------------------- domain
     @property
@@ -184,12 +188,13 @@ class RunningSurface:
     def S_range(self):
         """(S_min, S_max) where the surface may be evaluated (m).
 
-        The whole track curve for ``ends="sweep"``, the first to the last
-        section for ``ends="error"``.
+        The whole track curve for ``ends="sweep"``; for ``ends="error"`` the
+        first to the last section, or the incoming to the outgoing profile
+        when the surface has them (:attr:`S_ends`).
         """
         if self.ends == "sweep":
             return self.curve.S_range
-        return float(self.S_sections[0]), float(self.S_sections[-1])
+        return self.S_ends
 
     def _prepare(self, segment, t, S):
         """Broadcast and check a query; return flat (seg, t, S) and the broadcast shape.
@@ -255,30 +260,54 @@ class RunningSurface:
         return S.shape, self._check_S(S.ravel()), y.ravel()
 
     # --------------------------------------------------------------- ends
-    def _with_end_blends(self, kernel, seg, t, S, nt, nS):
-        """Local derivatives with the swept ends, from a kernel valid between the sections.
+    def _with_end_blends(self, kernel, seg, t, S, nt, nS, targets=(None, None)):
+        """Local derivatives with the ends, from a kernel valid between the sections.
 
-        ``kernel(seg, t, S, nt, nS)`` evaluates for S within the sections;
-        beyond them the end blend of the module docstring is applied.
+        ``kernel(seg, t, S, nt, nS)`` evaluates for S within the sections.
+        Beyond them the surface is the cubic Hermite blend in S from the end
+        section (value p_e, slope d_e) to a target profile P reached with
+        zero slope, then P swept:
+
+            p = h00(u)·p_e + h10(u)·L·d_e + h01(u)·P,   u = |S − S_e| / L ∈ [0, 1],
+
+        with the Hermite basis h00 = 2u³ − 3u² + 1, h10 = u³ − 2u² + u,
+        h01 = −2u³ + 3u² (slopes taken along the distance from S_e). Without
+        a target, P is the end section itself at L = ``blend_length``, and
+        the blend is the p_e + d_e·g(s) of the module docstring.
+
+        Parameters
+        ----------
+        targets : (target, target)
+            Before the first and after the last section: None, or an object
+            with ``S`` (its position, m) and ``jet(seg, t, nt)`` → ndarray
+            (Q, nt + 1, 2), the target profile's local point and
+            t-derivatives, NaN for the segments it lacks.
         """
         lo, hi = float(self.S_sections[0]), float(self.S_sections[-1])
         S_in = np.clip(S, lo, hi)
-        if self.ends == "error" or (S.size and S.min() >= lo and S.max() <= hi):
+        if S.size == 0 or (S.min() >= lo and S.max() <= hi):
             return kernel(seg, t, S_in, nt, nS)
         full = kernel(seg, t, S_in, nt, max(nS, 1))
         out = full[:, :, : nS + 1].copy()
-        for side, ell, mask in ((-1.0, self.blend_length[0], S < lo), (1.0, self.blend_length[1], S > hi)):
+        for k, (side, S_e, mask) in enumerate(((-1.0, lo, S < lo), (1.0, hi, S > hi))):
             if not np.any(mask):
                 continue
             E = full[mask]
-            d = E[:, :, 1]                             # ∂p/∂S at the end section, per t-order
-            g, g1, g2 = end_blend(S[mask] - (lo if side < 0 else hi), side, ell)
+            p_e, d_e = E[:, :, 0], side * E[:, :, 1]            # slope along the distance from S_e
+            target = targets[k]
+            if target is None:
+                L, P = self.blend_length[k], p_e
+            else:
+                L, P = abs(target.S - S_e), target.jet(seg[mask], t[mask], nt)
+            w = np.abs(S[mask] - S_e) / L
+            u = np.minimum(w, 1.0)[:, None, None]
+            h = ((2 * u - 3) * u * u + 1, ((u - 2) * u + 1) * u, (3 - 2 * u) * u * u)
+            dh = (6 * u * (u - 1), (3 * u - 4) * u + 1, 6 * u * (1 - u))
+            beyond = (w > 1.0)[:, None, None]
+            ddh = tuple(np.where(beyond, 0.0, v) for v in (12 * u - 6, 6 * u - 4, 6 - 12 * u))
             o = np.zeros(E.shape[:2] + (nS + 1, 2))
-            o[:, :, 0] = E[:, :, 0] + d * g[:, None, None]
-            if nS >= 1:
-                o[:, :, 1] = d * g1[:, None, None]
-            if nS >= 2:
-                o[:, :, 2] = d * g2[:, None, None]
+            for order, basis in enumerate((h, dh, ddh)[: nS + 1]):
+                o[:, :, order] = (basis[0] * p_e + basis[1] * L * d_e + basis[2] * P) * (side / L) ** order
             out[mask] = o
         return out
 
@@ -481,43 +510,56 @@ class RunningSurface:
         j, i = np.unravel_index(int(np.nanargmax(ang)), ang.shape)
         return float(ang[j, i]), int(j), float(S[i])
 
+    def _segment_ends_at(self, S):
+        """y (m) at t = 0 and t = 1 of every segment at flat S: (Q, m, 2); NaN where absent."""
+        m = self.n_segments
+        seg = np.repeat(np.arange(m), 2 * S.size)
+        t = np.tile(np.repeat([0.0, 1.0], S.size), m)
+        y = self._local(seg, t, np.tile(S, 2 * m), 0, 0)[:, 0, 0, 0]
+        return np.moveaxis(y.reshape(m, 2, S.size), -1, 0)
+
     def segment_boundaries(self, S):
         """Lateral position y of every segment boundary curve at S (the segment ends).
 
         Returns
         -------
         ndarray, shape (..., n_segments + 1)
-            y (m) at t = 0 of each segment and t = 1 of the last; NaN where a
-            part is absent.
+            y (m) at t = 0 of each segment and t = 1 of the last (of the
+            previous segment where a segment is absent); NaN where neither
+            side of a boundary is present.
         """
         S = np.asarray(S, dtype=float)
-        Sf = self._check_S(S.ravel())
-        m = self.n_segments
-        seg = np.concatenate([np.repeat(np.arange(m), Sf.size), np.full(Sf.size, m - 1)])
-        t = np.concatenate([np.zeros(m * Sf.size), np.ones(Sf.size)])
-        y = self._local(seg, t, np.tile(Sf, m + 1), 0, 0)[:, 0, 0, 0]
-        return y.reshape(m + 1, Sf.size).T.reshape(S.shape + (m + 1,))
+        ends = self._segment_ends_at(self._check_S(S.ravel()))          # (Q, m, 2)
+        b = np.concatenate([ends[:, :, 0], ends[:, -1:, 1]], axis=1)
+        b[:, 1:-1] = np.where(np.isnan(b[:, 1:-1]), ends[:, :-1, 1], b[:, 1:-1])
+        return b.reshape(S.shape + (self.n_segments + 1,))
 
     # ----------------------------------------------------- locate, height
     def _locate(self, S, y):
-        """Segment and t at flat (S, y): the segment whose boundary curves enclose y,
-        then Newton's method on y(t, S) = y (exact in one step for a y-linear t)."""
-        b = self.segment_boundaries(S)                          # (Q, m+1)
-        lo = np.minimum(b[:, :-1], b[:, 1:])
-        hi = np.maximum(b[:, :-1], b[:, 1:])
-        inside = (y[:, None] >= lo) & (y[:, None] <= hi)
-        found = inside.any(axis=1)
-        seg = np.where(found, np.argmax(inside, axis=1), 0)
-        q = np.arange(S.size)
-        y0, y1 = b[q, seg], b[q, seg + 1]
-        t = np.clip(np.where(y1 != y0, (y - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
+        """Segment and t at flat (S, y): among the segments whose boundary curves enclose y, the
+        one whose surface is highest there (the upper envelope where material overlaps), t found
+        by Newton's method on y(t, S) = y (exact in one step for a y-linear t)."""
+        ends = self._segment_ends_at(S)                       # (Q, m, 2)
+        lo, hi = ends.min(axis=-1), ends.max(axis=-1)
+        q, seg = np.nonzero((y[:, None] >= lo) & (y[:, None] <= hi))   # candidate pairs, by query
+        y0, y1 = ends[q, seg, 0], ends[q, seg, 1]
+        t = np.clip(np.where(y1 != y0, (y[q] - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
+        Sq, yq = S[q], y[q]
         for _ in range(50):
-            D = self._local(seg, t, S, 1, 0)
-            r = np.where(found, D[:, 0, 0, 0] - y, 0.0)
+            D = self._local(seg, t, Sq, 1, 0)
+            r = D[:, 0, 0, 0] - yq
             if np.all(np.abs(r) <= 1e-15):
                 break
-            t = np.clip(t - r / np.where(found, D[:, 1, 0, 0], 1.0), 0.0, 1.0)
-        return np.where(found, seg, -1), np.where(found, t, np.nan)
+            t = np.clip(t - r / D[:, 1, 0, 0], 0.0, 1.0)
+        best_seg = np.full(S.size, -1)
+        best_t = np.full(S.size, np.nan)
+        if q.size:
+            z = self._local(seg, t, Sq, 0, 0)[:, 0, 0, 1]
+            # the highest candidate of each query: sort by (query, z) and keep each query's last
+            order = np.lexsort((z, q))
+            last = order[np.r_[q[order][1:] != q[order][:-1], True]]
+            best_seg[q[last]], best_t[q[last]] = seg[last], t[last]
+        return best_seg, best_t
 
     def locate(self, S, y, *, missing="raise"):
         """Segment and t of the surface point at lateral position y (track frame).
@@ -555,14 +597,14 @@ class RunningSurface:
         return (f"y = {y:.6g} m is beyond the surface at S = {S:.6g} m, which spans y = "
                 f"{np.nanmin(b):.6g} .. {np.nanmax(b):.6g} m: no part of the surface covers it there")
 
-    #: What height does where no segment covers y: "nan" or "raise".
-    _height_missing = "nan"
-
     def height(self, S, y):
         """Height z of the running surface at lateral position y, track frame (m).
 
         Finds the segment (part) and t with y(t, S) = y (:meth:`locate`) and
-        returns z(t, S).
+        returns z(t, S): the material that is there, the highest where two
+        segments overlap in y (parts mode: CONTACT's rule, the first root from
+        the track-centre side), NaN where there is none — beyond the rail, or
+        where a segment is absent (before the blade's toe).
 
         Parameters
         ----------
@@ -576,13 +618,8 @@ class RunningSurface:
         """
         shape, Sf, yf = self._broadcast_Sy(S, y)
         seg, t = self._locate(Sf, yf)
-        bad = seg < 0
-        if self._height_missing == "raise" and np.any(bad):
-            i = int(np.argmax(bad))
-            raise DomainError(self._uncovered(Sf[i], yf[i]), S=float(Sf[i]),
-                              fix="query within the rail's lateral extent")
         out = np.full(Sf.size, np.nan)
-        ok = ~bad
+        ok = seg >= 0
         if np.any(ok):
             out[ok] = self._local(seg[ok], t[ok], Sf[ok], 0, 0)[:, 0, 0, 1]
         return out.reshape(shape)

@@ -39,12 +39,88 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import SegmentationError, SurfaceError
-from ..segments import check_segment_counts, segment_name
+from ..profile import ProfileSection
+from ..segments import check_segment_counts, continuing_segments, segment_name
 from ..splines import MIN_NODES, check_kind, is_linear, make_spline
 from . import skinning as ev
 from .base import ENDS, S_SLACK, RunningSurface
 
-__all__ = ["SwitchSurface"]
+__all__ = ["SwitchSurface", "EndProfile"]
+
+
+class EndProfile:
+    """A plain-rail profile the switch surface blends into: the incoming or the outgoing rail.
+
+    The segments it continues (``mapping``: surface segment of each of its
+    own segments) blend C¹ in S from the first (last) section into it; the
+    surface's other segments begin (end) at that section — the blade exists
+    from its toe on. Beyond the profile the surface is its sweep.
+
+    Attributes
+    ----------
+    profile : ProfileSection
+    S : float
+        Its position (m).
+    which : {"incoming", "outgoing"}
+    mapping : tuple of int
+        The surface segment continued by each of the profile's segments.
+    """
+
+    def __init__(self, profile, which, mapping, n_segments, parameterisation):
+        self.profile, self.which, self.mapping = profile, which, tuple(mapping)
+        self.S = float(profile.S)
+        ends = np.array([[profile.segment_ends(i) for i in range(profile.n_segments)]], dtype=float)
+        self._stack = ev.SectionStack([profile.pp], ends, parameterisation)
+        self._own = np.full(n_segments, -1, dtype=np.intp)
+        self._own[list(self.mapping)] = np.arange(len(self.mapping))
+
+    @classmethod
+    def build(cls, profile, which, sections, curve, given, parameterisation):
+        """Check an incoming/outgoing profile against the sections; None when there is none."""
+        if profile is None:
+            if given is not None:
+                raise SurfaceError(f"{which}_segments given without an {which} profile",
+                                   fix=f"pass {which}=ProfileSection(...) or drop {which}_segments")
+            return None
+        if not isinstance(profile, ProfileSection):
+            raise SurfaceError(f"the {which} profile must be a ProfileSection, not {type(profile).__name__}",
+                               fix="read it with switchsurf.read_profiles (or demo.load_end_profiles())")
+        first, last = sections[0], sections[-1]
+        where = dict(section=which, S=float(profile.S))
+        if which == "incoming" and not profile.S < first.S:
+            raise SurfaceError(f"the incoming profile at S = {profile.S:.6g} m is not before the first section "
+                               f"(S = {first.S:.6g} m)", fix="place it before the switch, where the plain "
+                                                             "rail a wheel arrives on is", **where)
+        if which == "outgoing" and not profile.S > last.S:
+            raise SurfaceError(f"the outgoing profile at S = {profile.S:.6g} m is not after the last section "
+                               f"(S = {last.S:.6g} m)", fix="place it after the switch, where the plain "
+                                                            "rail a wheel leaves by is", **where)
+        name = getattr(curve, "name", None)
+        curves = {sec.curve for sec in sections} - {None}
+        theirs = profile.curve
+        if theirs is not None and ((name is not None and theirs != name) or (curves and theirs not in curves)):
+            raise SurfaceError(f"the {which} profile belongs to the {theirs} curve, the sections to the "
+                               f"{name or curves.pop()} curve", fix=f"use the {which} profile of this rail", **where)
+        lo, hi = curve.S_range
+        if not lo - S_SLACK <= profile.S <= hi + S_SLACK:
+            raise SurfaceError(f"the {which} profile at S = {profile.S:.6g} m lies outside the track curve "
+                               f"[{lo:.6g}, {hi:.6g}] m", fix="check its position and the track curve", **where)
+        mapping = continuing_segments(profile, first if which == "incoming" else last, given, what=which)
+        return cls(profile, which, mapping, first.n_segments, parameterisation)
+
+    def jet(self, seg, t, nt):
+        """The profile's local point and t-derivatives for surface segments ``seg``: (Q, nt + 1, 2),
+        NaN for the segments it lacks."""
+        own = self._own[seg]
+        out = np.full((seg.size, nt + 1, 2), np.nan)
+        have = own >= 0
+        if np.any(have):
+            out[have] = np.moveaxis(self._stack.nodes(own[have], t[have], nt)[:, 0], 0, 1)
+        return out
+
+    def __repr__(self):
+        return (f"<{self.which} profile at S = {self.S:.6g} m continuing segment(s) "
+                f"{', '.join(segment_name(j) for j in self.mapping)}>")
 
 
 class SwitchSurface(RunningSurface):
@@ -100,7 +176,8 @@ class SwitchSurface(RunningSurface):
     """
 
     def __init__(self, curve, sections, longitudinal="cubic", parameterisation="y-linear",
-                 ends="sweep", *, lam=None, blend_length=None):
+                 ends="sweep", *, lam=None, blend_length=None, incoming=None, outgoing=None,
+                 incoming_segments=None, outgoing_segments=None):
         check_kind(longitudinal, error=SurfaceError, what="longitudinal spline")
         if parameterisation not in ("y-linear", "arc-length"):
             raise SurfaceError(f"unknown parameterisation {parameterisation!r}",
@@ -120,7 +197,12 @@ class SwitchSurface(RunningSurface):
         ends_arr = self._check_segments(sections)
         # orientation: y_end > y_start makes r_S × r_t point up (see normal)
         orient = np.where(np.median(ends_arr[:, :, 1] - ends_arr[:, :, 0], axis=0) > 0, 1.0, -1.0)
-        self._init_surface(curve, S_k, ends, blend_length, orient)
+        targets = (EndProfile.build(incoming, "incoming", sections, curve, incoming_segments, parameterisation),
+                   EndProfile.build(outgoing, "outgoing", sections, curve, outgoing_segments, parameterisation))
+        S_ends = tuple(S_k[k] if tg is None else tg.S for k, tg in zip((0, -1), targets))
+        self._init_surface(curve, S_k, ends, blend_length, orient, S_ends=S_ends)
+        self._targets = targets
+        self.incoming, self.outgoing = targets
         self.sections = tuple(sections)
         self.longitudinal = longitudinal
         self.parameterisation = parameterisation
@@ -217,11 +299,8 @@ class SwitchSurface(RunningSurface):
         return ev.hermite_local(self.longitudinal, self._stack, self.S_sections, seg, t, S, nt, nS)
 
     def _local(self, seg, t, S, nt, nS):
-        """Local derivatives D[q, a, b, c] = ∂^(a+b) p_c/∂t^a ∂S^b, swept ends included."""
-        return self._with_end_blends(self._kernel, seg, t, S, nt, nS)
-
-    #: Thesis mode refuses a height beyond the rail's lateral extent.
-    _height_missing = "raise"
+        """Local derivatives D[q, a, b, c] = ∂^(a+b) p_c/∂t^a ∂S^b, the ends included."""
+        return self._with_end_blends(self._kernel, seg, t, S, nt, nS, self._targets)
 
     # ------------------------------------------------------------ reference
     def literal_point(self, segment, t, S, local=False):

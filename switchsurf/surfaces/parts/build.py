@@ -52,9 +52,15 @@ reported; the published mode refuses it.
 
 The ends (:func:`end_pieces`). Every coefficient column is a cubic in S on
 each interval, and so is the end blend of :mod:`switchsurf.surfaces.base`;
-with ``ends="sweep"`` the blend zones and the swept stretches beyond are
+the blend zones (and with ``ends="sweep"`` the swept stretches beyond) are
 appended as further pieces, so the patch covers the whole ``S_range`` and
-evaluation, bounds and root finding need no special case at the ends.
+evaluation, bounds and root finding need no special case at the ends. When
+the first (last) slice is a plain rail (``SliceSet.plain_ends``: the
+incoming or outgoing rail of a switch), it is the blend's target rather than
+a node of the splines in S: the columns it has blend C¹ into it from the next
+slice, the columns it lacks — the parts it lacks — end there, exactly as in
+thesis mode, and the guard coefficients of its partial lateral spline never
+enter the splines between the switch's slices.
 """
 
 from __future__ import annotations
@@ -67,7 +73,6 @@ import numpy as np
 from scipy import interpolate, linalg
 
 from ...errors import DomainError, SurfaceError, SwitchSurfWarning
-from ..base import blend_polynomial
 
 __all__ = ["PartsPatch", "Resampling", "LONGITUDINAL_KINDS", "build_patch", "resample",
            "lateral_coefficients", "longitudinal_coefficients", "end_pieces", "evaluate", "jet",
@@ -365,8 +370,16 @@ def _shift(c, a):
                     axis=-1)
 
 
-def end_pieces(S, A, defined, S_range, blend_length):
-    """Append the swept ends to a patch: the blend zones and the swept stretches beyond.
+def end_pieces(S, A, defined, S_range, blend_length, targets=(None, None), ends="sweep"):
+    """Append the ends to a patch: the blend zones, and for ``ends="sweep"`` the swept stretches beyond.
+
+    The blend of :mod:`switchsurf.surfaces.base`, column by column: from
+    the end slice (value c_e, slope d_e) to a target (c_T, reached with zero
+    slope) at distance L, a cubic Hermite in s = S − S_e,
+
+        c(s) = c_e + d_e·s + (3Δ/L² − 2·side·d_e/L)·s² + (d_e/L² − 2·side·Δ/L³)·s³,   Δ = c_T − c_e,
+
+    then c_T beyond. Without a target, c_T = c_e and L = ``blend_length``.
 
     Parameters
     ----------
@@ -374,9 +387,14 @@ def end_pieces(S, A, defined, S_range, blend_length):
         Slice positions (the patch's knots).
     A, defined : from :func:`longitudinal_coefficients`
     S_range : (float, float)
-        Where the surface is defined (the track curve's range), m.
+        Where the surface is defined (m).
     blend_length : (float, float)
-        Lengths ℓ of the blend zones (m).
+        Lengths of the blend zones without a target (m).
+    targets : (target, target)
+        None, or (S_T, c_T, has_T) — a plain-rail end slice beyond the first
+        (last) slice: its position (m), its lateral coefficients (M, 2) and
+        which columns it has (M,).
+    ends : {"sweep", "error"}
 
     Returns
     -------
@@ -385,32 +403,43 @@ def end_pieces(S, A, defined, S_range, blend_length):
     defined : ndarray of bool, shape (K, M)
     """
     lo, hi = S_range
-    # value and slope in S of every column at the first and last slice, (M, 2)
     h = S[-1] - S[-2]
     last = A[-1]
-    ends = ((-1.0, blend_length[0], S[0], A[0][:, 3], A[0][:, 2], defined[0]),
-            (1.0, blend_length[1], S[-1],
-             ((last[:, 0] * h + last[:, 1]) * h + last[:, 2]) * h + last[:, 3],
-             (3 * last[:, 0] * h + 2 * last[:, 1]) * h + last[:, 2], defined[-1]))
+    # value and slope in S of every column at the first and last slice, (M, 2)
+    sides = ((-1.0, blend_length[0], S[0], A[0][:, 3], A[0][:, 2], defined[0], targets[0]),
+             (1.0, blend_length[1], S[-1], ((last[:, 0] * h + last[:, 1]) * h + last[:, 2]) * h + last[:, 3],
+              (3 * last[:, 0] * h + 2 * last[:, 1]) * h + last[:, 2], defined[-1], targets[1]))
     unit = np.array([0.0, 0.0, 0.0, 1.0])
     before, after = [], []                         # (left knot, coefficients (M, 4, 2), mask (M,))
-    for side, ell, S_e, c, d, mask in ends:
-        g = blend_polynomial(side, ell)                                  # in s = S − S_e
-        blend = c[:, None, :] * unit[None, :, None] + d[:, None, :] * g[None, :, None]
-        const = c[:, None, :] * unit[None, :, None]
+    for side, ell, S_e, c, d, mask, target in sides:
+        if target is None:
+            if ends != "sweep":
+                continue
+            S_T, c_T, far = S_e + side * ell, c, mask
+        else:
+            S_T, c_T, has_T = target
+            ell, far, mask = abs(S_T - S_e), has_T, mask & has_T
+        delta = c_T - c
+        with np.errstate(invalid="ignore"):
+            blend = np.stack([d / ell ** 2 - 2 * side * delta / ell ** 3, -2 * side * d / ell + 3 * delta / ell ** 2,
+                              d, c], axis=1)                               # (M, 4, 2), in s
+        const = c_T[:, None, :] * unit[None, :, None]
         if side < 0 and lo < S_e:
-            a = max(lo, S_e - ell)
-            if lo < a:
-                before.append((lo, const, mask))
+            a = max(lo, S_T)
+            if lo < a and ends == "sweep":
+                before.append((lo, const, far))
             # local σ = S − a, so s = σ + (a − S_e)
             before.append((a, np.moveaxis(_shift(np.moveaxis(blend, 1, -1), a - S_e), -1, 1), mask))
         elif side > 0 and hi > S_e:
-            b = min(hi, S_e + ell)
+            b = min(hi, S_T)
             after.append((S_e, blend, mask))
-            if hi > b:
-                after.append((b, const, mask))
+            if hi > b and ends == "sweep":
+                after.append((b, const, far))
     pieces = before + [(S[i], A[i], defined[i]) for i in range(S.size - 1)] + after
-    knots = np.array([k for k, _, _ in pieces] + [hi if after else S[-1]])
+    end = S[-1]
+    if after:
+        end = hi if ends == "sweep" else min(hi, targets[1][0] if targets[1] is not None else S[-1])
+    knots = np.array([k for k, _, _ in pieces] + [end])
     return knots, np.stack([p for _, p, _ in pieces]), np.stack([m for _, _, m in pieces])
 
 
@@ -500,30 +529,47 @@ def jet(patch, v, S, nv, nS, orders=None):
         J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b; NaN where undefined. With
         ``orders`` (pairs (a, b)) only those are computed, in a (Q, 1, 1, 2) array.
     """
-    i, s = patch.locate_S(S)
+    i, sig = patch.locate_S(S)
     j = np.clip(np.floor(v).astype(int), 0, patch.n_points - 2)
+    out, ok = _jet(patch, i, sig, j, v - j, nv, nS, orders)
+    # On a knot (a v integer) the piece (segment) to the left may be defined where the one to the
+    # right is not: the last slice of a part that ends there (the last point of a part whose
+    # neighbour is absent). Evaluate those points from the left.
+    at_S, at_v = (sig == 0) & (i > 0), (v == j) & (j > 0)
+    for use_S, use_v in ((True, False), (False, True), (True, True)):
+        again = ~ok & (at_S if use_S else True) & (at_v if use_v else True)
+        if not np.any(again):
+            continue
+        ii, jj = i[again] - use_S, j[again] - use_v
+        ss_ = np.where(use_S, patch.knots[ii + 1] - patch.knots[ii], sig[again])
+        o, k = _jet(patch, ii, ss_, jj, v[again] - jj, nv, nS, orders)
+        out[again], ok[again] = o, k
+    out[~ok] = np.nan
+    return out
+
+
+def _jet(patch, i, s, j, u, nv, nS, orders):
+    """:func:`jet` on pieces i at local σ = s, v segments j at local u: (values, defined)."""
     cols = j[:, None] + np.arange(4)
     a = patch.A[i[:, None], cols]                      # (Q, 4 cols, 4 powers, 2)
     s = s[:, None, None]
     horner = (lambda: ((a[:, :, 0] * s + a[:, :, 1]) * s + a[:, :, 2]) * s + a[:, :, 3],
               lambda: (3 * a[:, :, 0] * s + 2 * a[:, :, 1]) * s + a[:, :, 2],
               lambda: 6 * a[:, :, 0] * s + 2 * a[:, :, 1])
-    u = v - j
     pairs = orders or [(p, q) for p in range(nv + 1) for q in range(nS + 1)]
     if any(p > 2 or q > 2 for p, q in pairs):
         raise DomainError("derivative orders above 2 are not available", fix="use 0, 1 or 2")
     c = {q: horner[q]() for q in {q for _, q in pairs}}
     w = {p: uniform_weights(u, p) for p in {p for p, _ in pairs}}
-    shape = (S.size, 1, 1, 2) if orders else (S.size, nv + 1, nS + 1, 2)
-    out = np.empty(shape)
-    for k, (p, q) in enumerate(pairs):
+    out = np.empty((i.size, 1, 1, 2) if orders else (i.size, nv + 1, nS + 1, 2))
+    for p, q in pairs:
         val = np.einsum("qa,qac->qc", w[p], c[q])
         if orders:
             out[:, 0, 0] = val
         else:
             out[:, p, q] = val
     ok = np.all(patch.defined[i[:, None], cols], axis=-1)
-    out[~ok] = np.nan
+    return out, ok
     return out
 
 
@@ -551,7 +597,13 @@ def build_patch(slices, *, ds, longitudinal, approximate, ratio_limit, ends, S_r
     """
     res = resample(slices, ds)
     C, has = lateral_coefficients(res)
-    S = slices.S
+    # plain-rail end slices are the targets of the ends' blends, not nodes of the splines in S
+    i0 = 1 if slices.plain_ends[0] else 0
+    i1 = slices.n_slices - (1 if slices.plain_ends[1] else 0)
+    if i1 - i0 < 2:
+        raise SurfaceError(f"{i1 - i0} slice(s) between the plain-rail end slices; the switch needs at least two",
+                           file=slices.path, fix="add the switch's sections between the incoming and outgoing rail")
+    S = slices.S[i0:i1]
     sparse = sparse_intervals(S, ratio_limit)
     scheme = longitudinal
     if scheme is None:
@@ -563,15 +615,15 @@ def build_patch(slices, *, ds, longitudinal, approximate, ratio_limit, ends, S_r
                           f"interval(s) {listed}; a not-a-knot spline would overshoot there, so the adaptive "
                           "(no-overshoot) longitudinal scheme is used; pass longitudinal='not-a-knot' for "
                           "the published scheme", SwitchSurfWarning, stacklevel=4)
-    A, defined, short = longitudinal_coefficients(S, C, has, scheme=scheme, approximate=approximate,
+    A, defined, short = longitudinal_coefficients(S, C[i0:i1], has[i0:i1], scheme=scheme, approximate=approximate,
                                                   ratio_limit=ratio_limit, strict=longitudinal == "not-a-knot",
                                                   path=slices.path)
     if short:
-        listed = ", ".join(f"slices {a}..{b}" for a, b in sorted(set(short))[:6])
+        listed = ", ".join(f"slices {a + i0}..{b + i0}" for a, b in sorted(set(short))[:6])
         warnings.warn(f"{slices.path or 'slices'}: coefficient runs of 2-3 slices ({listed}) are too "
                       "short for a not-a-knot spline and use PCHIP in S", SwitchSurfWarning, stacklevel=4)
-    knots = S
-    if ends == "sweep":
-        knots, A, defined = end_pieces(S, A, defined, S_range, blend_length)
+    targets = ((slices.S[0], C[0], has[0]) if i0 else None, (slices.S[-1], C[-1], has[-1]) if i1 < slices.n_slices
+               else None)
+    knots, A, defined = end_pieces(S, A, defined, S_range, blend_length, targets, ends)
     return PartsPatch(knots=np.asarray(knots, dtype=float), A=A, defined=defined, resampling=res, lateral=C,
-                      longitudinal=scheme, sparse=sparse)
+                      longitudinal=scheme, sparse=sparse + i0)

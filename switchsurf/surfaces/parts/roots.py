@@ -115,13 +115,24 @@ def solve_v(patch, index, S, y, *, chunk=2048):
     ndarray, shape (Q,)
         v (real); NaN where no present part covers y.
     """
-    out = np.full(S.size, np.nan)
-    i_all, sig_all = patch.locate_S(S)
+    i, sig = patch.locate_S(S)
+    out = _solve(patch, index, i, sig, y, chunk)
+    # at a knot the piece to the left may hold parts the one to the right lacks (where a part ends)
+    again = np.isnan(out) & (sig == 0) & (i > 0)
+    if np.any(again):
+        left = i[again] - 1
+        out[again] = _solve(patch, index, left, patch.knots[left + 1] - patch.knots[left], y[again], chunk)
+    return out
+
+
+def _solve(patch, index, i_all, sig_all, y, chunk):
+    """:func:`solve_v` on the pieces ``i_all`` at local positions ``sig_all``."""
+    out = np.full(y.size, np.nan)
     lo_b, hi_b, table, y0, width = index.lo, index.hi, index.table, index.y0, index.width
     nb = table.shape[1]
     sub = np.linspace(0.0, 1.0, 5)
     Wsub = uniform_weights(sub)                         # (5, 4)
-    for c0 in range(0, S.size, chunk):
+    for c0 in range(0, y.size, chunk):
         sl = slice(c0, c0 + chunk)
         i, sig, yq = i_all[sl], sig_all[sl], y[sl]
         with np.errstate(invalid="ignore"):

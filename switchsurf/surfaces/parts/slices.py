@@ -34,6 +34,32 @@ __all__ = ["SliceSet"]
 _MIN_PART = 1e-6  # m, shortest part
 
 
+def _section_points(sec, side):
+    """A section's nodes as slice points, from the track-centre side, with its breakpoints added.
+
+    Returns the points (m_k, 2) and the arc lengths of the breakpoints, in
+    the order of the points.
+    """
+    y = np.array(sec.y, dtype=float)
+    z = np.array(sec.z, dtype=float)
+    b = np.asarray(sec.breakpoints, dtype=float)
+    tol = 1e-3 * float(np.max(np.diff(y)))
+    for bi in b:
+        i = int(np.argmin(np.abs(y - bi)))
+        if abs(y[i] - bi) <= tol:
+            y[i], z[i] = bi, float(sec(bi))
+        else:
+            i = int(np.searchsorted(y, bi))
+            y = np.insert(y, i, bi)
+            z = np.insert(z, i, float(sec(bi)))
+    idx = np.searchsorted(y, b)
+    if side == "right":
+        y, z, idx = y[::-1], z[::-1], (y.size - 1 - idx)[::-1]
+    pts = np.stack([y, z], axis=1)
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    return pts, s[idx]
+
+
 @dataclass(frozen=True)
 class SliceSet:
     """Slices with features and parts, in switchsurf's track frame (metres).
@@ -65,6 +91,10 @@ class SliceSet:
         Line of each slice's feature record.
     repairs : tuple of str
         Every repair applied while reading (also given as warnings).
+    plain_ends : (bool, bool)
+        The first (last) slice is a plain rail that continues unchanged
+        beyond it — the incoming (outgoing) rail of a switch: the parts it
+        has meet it with zero slope in S, and the surface is its sweep beyond.
     source : SlicesFile or None
         The raw file contents.
     """
@@ -81,6 +111,7 @@ class SliceSet:
     lines: tuple = ()
     feature_lines: tuple = ()
     repairs: tuple = ()
+    plain_ends: tuple = (False, False)
     source: object = field(default=None, repr=False)
 
     # ---------------------------------------------------------- shape
@@ -121,7 +152,8 @@ class SliceSet:
     # ---------------------------------------------------------- building
     @classmethod
     def from_arrays(cls, S, profiles, features=None, *, side="right", u_intpol=1, path=None,
-                    files=(), lines=(), feature_lines=(), repairs=(), source=None, kinks=(), accels=()):
+                    files=(), lines=(), feature_lines=(), repairs=(), source=None, kinks=(), accels=(),
+                    plain_ends=(False, False)):
         """Build and check a slice set from arrays in the track frame (metres).
 
         Parameters
@@ -193,11 +225,13 @@ class SliceSet:
                 raise ProfileError(f"part {f} is {df.min() * 1e6:.3g} µm long, too short to spline",
                                    fix="merge it with a neighbour by removing a feature", **where)
         return cls(S=S, profiles=profiles, features=F, side=side, u_intpol=u_intpol, kinks=tuple(kinks),
+                   plain_ends=tuple(bool(b) for b in plain_ends),
                    accels=tuple(accels), files=tuple(files), path=path, lines=tuple(lines),
                    feature_lines=tuple(feature_lines), repairs=tuple(repairs), source=source)
 
     @classmethod
-    def from_sections(cls, sections):
+    def from_sections(cls, sections, incoming=None, outgoing=None, *, incoming_segments=None,
+                      outgoing_segments=None):
         """The slice set of thesis-mode profile sections, with features at their breakpoints.
 
         This is how a thesis data set (e.g. ``switchsurf.demo.load()``) enters
@@ -262,7 +296,7 @@ class SliceSet:
         3
         """
         from ...profile import ProfileSection
-        from ...segments import check_segment_counts
+        from ...segments import check_segment_counts, continuing_segments
 
         sections = sorted(sections, key=lambda s: float(s.S))
         if not sections:
@@ -275,44 +309,54 @@ class SliceSet:
             raise ProfileError(f"sections of different track curves {sorted(map(str, curves))}; a slice set "
                                "describes one rail", fix="pass the sections of one curve")
         curve = curves.pop()
-        check_segment_counts(sections)
+        m = check_segment_counts(sections)
         side = "right" if curve == "right" else "left"
+        ends = []
+        for which, prof, given, near in (("incoming", incoming, incoming_segments, sections[0]),
+                                          ("outgoing", outgoing, outgoing_segments, sections[-1])):
+            if prof is None:
+                ends.append(None)
+                continue
+            if not isinstance(prof, ProfileSection):
+                raise ProfileError(f"the {which} profile must be a ProfileSection, not {type(prof).__name__}")
+            if prof.curve is not None and curve is not None and prof.curve != curve:
+                raise ProfileError(f"the {which} profile belongs to the {prof.curve} curve, the sections to the "
+                                   f"{curve} curve", section=which, S=float(prof.S),
+                                   fix=f"use the {which} profile of this rail")
+            if (which == "incoming" and not prof.S < near.S) or (which == "outgoing" and not prof.S > near.S):
+                raise ProfileError(f"the {which} profile at S = {prof.S:.6g} m is not "
+                                   f"{'before the first' if which == 'incoming' else 'after the last'} section "
+                                   f"(S = {near.S:.6g} m)", section=which, S=float(prof.S))
+            ends.append((prof, continuing_segments(prof, near, given, what=which)))
         S, profiles, features = [], [], []
-        for sec in sections:
-            y = np.array(sec.y, dtype=float)
-            z = np.array(sec.z, dtype=float)
-            b = np.asarray(sec.breakpoints, dtype=float)
-            tol = 1e-3 * float(np.max(np.diff(y)))
-            for bi in b:
-                i = int(np.argmin(np.abs(y - bi)))
-                if abs(y[i] - bi) <= tol:
-                    y[i], z[i] = bi, float(sec(bi))
-                else:
-                    i = int(np.searchsorted(y, bi))
-                    y = np.insert(y, i, bi)
-                    z = np.insert(z, i, float(sec(bi)))
-            idx = np.searchsorted(y, b)
-            if side == "right":
-                y, z, idx, b = y[::-1], z[::-1], (y.size - 1 - idx)[::-1], b[::-1]
-            pts = np.stack([y, z], axis=1)
-            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        rows = [(ends[0][0], ends[0][1])] if ends[0] else []
+        rows += [(sec, tuple(range(m))) for sec in sections]
+        rows += [(ends[1][0], ends[1][1])] if ends[1] else []
+        for sec, parts in rows:
+            pts, s_b = _section_points(sec, side)
+            f = np.full(m + 1, np.nan)              # feature p starts part p (numbered from the track centre)
+            f[parts[0]:parts[-1] + 2] = s_b
             S.append(float(sec.S))
             profiles.append(pts)
-            features.append(s[idx])
-        return cls.from_arrays(S, profiles, np.array(features), side=side)
+            features.append(f)
+        return cls.from_arrays(S, profiles, np.array(features), side=side,
+                               plain_ends=(ends[0] is not None, ends[1] is not None))
 
     def subset(self, indices):
         """A new set with the slices ``indices`` (increasing), features and all."""
         idx = np.asarray(indices)
         pick = lambda seq: tuple(seq[i] for i in idx) if len(seq) else ()  # noqa: E731
+        plain = (self.plain_ends[0] and idx[0] == 0, self.plain_ends[1] and idx[-1] == self.n_slices - 1)
         return replace(self, S=self.S[idx], profiles=pick(self.profiles), features=self.features[idx],
-                       files=pick(self.files), lines=pick(self.lines), feature_lines=pick(self.feature_lines))
+                       files=pick(self.files), lines=pick(self.lines), feature_lines=pick(self.feature_lines),
+                       plain_ends=tuple(bool(b) for b in plain))
 
     def moved(self, S):
         """A new set with the same slices placed at positions ``S`` (m), shape (n,)."""
         S = np.asarray(S, dtype=float)
         return SliceSet.from_arrays(S, self.profiles, self.features, side=self.side, u_intpol=self.u_intpol,
-                                    path=self.path, files=self.files, kinks=self.kinks, accels=self.accels)
+                                    path=self.path, files=self.files, kinks=self.kinks, accels=self.accels,
+                                    plain_ends=self.plain_ends)
 
     # ---------------------------------------------------------- CONTACT frame
     def contact_points(self, k):
