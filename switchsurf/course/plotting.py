@@ -371,7 +371,7 @@ def plot_creases(surface, ax=None, *, S=None):
     return fig
 
 
-def plot_blend(surface, y, ax=None, *, n_S=600):
+def plot_blend(surface, y, ax=None, *, n_S=600, S=None):
     """Height z(S) at fixed lateral positions over the whole track curve.
 
     Between the first and last section the skinned surface; beyond them the
@@ -380,9 +380,16 @@ def plot_blend(surface, y, ax=None, *, n_S=600):
 
     Parameters
     ----------
-    surface : SwitchSurface
+    surface : RunningSurface
+        Thesis or parts mode.
     y : sequence of float
-        Lateral positions (m), inside the rail at every S.
+        Lateral positions (m); the height is NaN (a gap in the curve) where
+        nothing covers y.
+    n_S : int
+        Track positions over ``surface.S_range``.
+    S : array_like, shape (n,), optional
+        Explicit track positions (m) instead, within ``surface.S_range``:
+        to look at the blend zones of a short set of slices.
 
     Returns
     -------
@@ -394,18 +401,295 @@ def plot_blend(surface, y, ax=None, *, n_S=600):
         fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
     else:
         fig = ax.figure
-    S = np.linspace(*surface.S_range, n_S)
+    S = np.linspace(*surface.S_range, n_S) if S is None else np.asarray(S, dtype=float)
     for k, yv in enumerate(y):
         ax.plot(S, 1000 * surface.height(S, np.full_like(S, yv)), label=f"y = {1000 * yv:g} mm")
     lo, hi = surface.S_sections[0], surface.S_sections[-1]
     (l0, l1) = getattr(surface, "blend_length", (0.0, 0.0))
     if surface.ends == "sweep":
-        ax.axvspan(max(lo - l0, S[0]), lo, color="0.9", zorder=0, label="blend zones")
-        ax.axvspan(hi, min(hi + l1, S[-1]), color="0.9", zorder=0)
+        label = "blend zones"
+        if S[0] < lo:
+            ax.axvspan(max(lo - l0, S[0]), lo, color="0.9", zorder=0, label=label)
+            label = None
+        if S[-1] > hi:
+            ax.axvspan(hi, min(hi + l1, S[-1]), color="0.9", zorder=0, label=label)
     for S_k in surface.S_sections:
-        ax.axvline(S_k, color="0.75", lw=0.8, zorder=0)
+        if S[0] <= S_k <= S[-1]:
+            ax.axvline(S_k, color="0.75", lw=0.8, zorder=0)
     ax.set(xlabel="S (m)", ylabel="z (mm)",
            title="Height along the rail at fixed y: sections (grey lines), blends, swept ends")
     ax.grid(alpha=0.3)
     ax.legend(fontsize="small", ncol=2)
+    return fig
+
+
+# ------------------------------------------------------------- parts mode
+def _feature_points(slices, k):
+    """(y, z) (m), shape (n_present, 2), of slice k's present features on its spline (y(s), z(s))."""
+    from scipy.interpolate import CubicSpline
+
+    f = slices.features[k]
+    f = f[np.isfinite(f)]
+    s = slices.arc_length(k)
+    return CubicSpline(s, slices.profiles[k], bc_type="not-a-knot")(np.clip(f, s[0], s[-1]))
+
+
+def _pattern_changes(slices):
+    """Indices k >= 1 of the slices whose set of present parts differs from slice k − 1's."""
+    present = slices.present
+    return np.flatnonzero(np.any(present[1:] != present[:-1], axis=1)) + 1
+
+
+def plot_slices(slices, ax=None, *, features=True, cmap="viridis"):
+    """Every slice of a slice set, coloured by its position S, with its features marked.
+
+    A slice k is a parametric curve (y(s), z(s)) in summed chord length s
+    from its first point (:class:`~switchsurf.surfaces.parts.SliceSet`);
+    features at arc lengths F_k,0 < F_k,1 < … split it into parts. Drawn in
+    the track frame in millimetres, with y (which points to the left of the
+    track) increasing to the right of the figure, as in notebooks 03–06.
+
+    Parameters
+    ----------
+    slices : SliceSet
+        n slices, points (y, z) in m, shape (m_k, 2) each.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into; a new figure when omitted.
+    features : bool
+        Mark the present features (black dots, on the slice's spline) and
+        each slice's first point, s = 0 (open circle).
+    cmap : str
+        Colour map of S.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import Normalize
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(10, 4.2), layout="constrained")
+    else:
+        fig = ax.figure
+    S = 1000 * np.asarray(slices.S)
+    norm = Normalize(S[0], S[-1] if S[-1] > S[0] else S[0] + 1)
+    colours = plt.get_cmap(cmap)
+    for k in range(slices.n_slices):
+        p = 1000 * slices.profiles[k]
+        ax.plot(p[:, 0], p[:, 1], color=colours(norm(S[k])), lw=0.9)
+        if features:
+            f = 1000 * _feature_points(slices, k)
+            ax.plot(f[:, 0], f[:, 1], "k.", ms=3.5, label="features" if k == 0 else None)
+            ax.plot(p[0, 0], p[0, 1], "o", mfc="none", mec="k", ms=4, label="first point, s = 0" if k == 0 else None)
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=colours), ax=ax, label="S (mm)", shrink=0.85)
+    ax.set(aspect="equal", xlabel="y (mm), to the left", ylabel="z (mm), up",
+           title=f"{slices.n_slices} slices (colour: S), {slices.n_parts} parts between "
+                 f"{slices.n_features} features")
+    ax.grid(alpha=0.3)
+    if features:
+        ax.legend(fontsize="small", loc="lower left")
+    return fig
+
+
+def plot_parts_present(slices, ax=None):
+    """Which part is present in which slice: the interruptions of a slice set.
+
+    Part p is present in slice k when features p and p + 1 are both given
+    there (``slices.present[k, p]``). A coefficient column of the surface is
+    interpolated along S only over the runs of slices that have it.
+
+    Parameters
+    ----------
+    slices : SliceSet
+    ax : matplotlib.axes.Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+    from matplotlib.ticker import MaxNLocator
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(8, 3), layout="constrained")
+    else:
+        fig = ax.figure
+    present = slices.present
+    ax.imshow(present.T, aspect="auto", origin="lower", cmap=ListedColormap(["0.93", "0.15"]), vmin=0, vmax=1,
+              extent=[-0.5, slices.n_slices - 0.5, -0.5, slices.n_parts - 0.5], interpolation="nearest")
+    for k in _pattern_changes(slices):
+        ax.axvline(k - 0.5, color="tab:red", lw=1.2)
+        ax.annotate(f"S = {1000 * slices.S[k]:.2f} mm", (k - 0.5, slices.n_parts - 0.5), xytext=(3, -10),
+                    textcoords="offset points", color="tab:red", fontsize="small")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set(xlabel="slice k", ylabel="part p (0: track-centre side)", yticks=range(slices.n_parts),
+           title="parts present (dark) and absent (light); red: where the set of parts changes")
+    return fig
+
+
+def plot_slice_deviation(surface, ax=None):
+    """Largest distance (µm) from each slice's raw points to the surface at its S, as bars.
+
+    :meth:`PartsSurface.slice_deviation`: at S_k the surface curve
+    v ↦ (y, z)(S_k, v) is the spline in v through the resampled points,
+    not the slice's own spline in s, so it misses the raw points slightly,
+    most where the slice bends sharply.
+
+    Parameters
+    ----------
+    surface : PartsSurface
+    ax : matplotlib.axes.Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(8, 2.8), layout="constrained")
+    else:
+        fig = ax.figure
+    dev = 1e6 * np.array([surface.slice_deviation(k) for k in range(surface.slices.n_slices)])
+    from matplotlib.ticker import MaxNLocator
+
+    ax.bar(np.arange(dev.size), dev, color="tab:blue")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.set(xlabel="slice k", ylabel="largest distance (µm)",
+           title=f"surface at S_k against the raw slice k (largest {dev.max():.1f} µm)")
+    ax.grid(alpha=0.3, axis="y")
+    return fig
+
+
+def plot_height_map(surface, S, y, ax=None, *, cmap="terrain"):
+    """Plan view of the height z(S, y) of a parts-mode surface.
+
+    ``surface.height(S, y)`` takes the first root of y(S, v) = y from the
+    track-centre side (:mod:`~switchsurf.surfaces.parts.roots`); blank where
+    no present part covers y. Thin grey ticks at the top mark the slices,
+    dashed lines the slices where the set of present parts changes.
+
+    Parameters
+    ----------
+    surface : PartsSurface
+    S : array_like, shape (n_S,)
+        Track positions (m), within ``surface.S_range``.
+    y : array_like, shape (n_y,)
+        Lateral positions (m).
+    ax : matplotlib.axes.Axes, optional
+    cmap : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
+    else:
+        fig = ax.figure
+    S, y = np.asarray(S, dtype=float), np.asarray(y, dtype=float)
+    H = 1000 * surface.height(S[:, None], y[None, :])
+    im = ax.pcolormesh(1000 * S, 1000 * y, H.T, shading="auto", cmap=cmap)
+    fig.colorbar(im, ax=ax, label="z (mm)")
+    slices = getattr(surface, "slices", None)
+    S_k = 1000 * np.asarray(surface.S_sections)
+    inside = (S_k >= 1000 * S.min()) & (S_k <= 1000 * S.max())
+    ax.plot(S_k[inside], np.full(inside.sum(), 1000 * y.max()), "|", color="0.3", ms=8, clip_on=False)
+    if slices is not None:
+        for k in _pattern_changes(slices):
+            ax.axvline(1000 * slices.S[k], color="k", lw=0.8, ls="--")
+    ax.set(xlabel="S (mm)", ylabel="y (mm), to the left",
+           title="height z(S, y) (ticks: slices; dashed: the set of parts changes)")
+    return fig
+
+
+def plot_cross_sections(surface, S, ax=None, *, samples=60, cmap="plasma"):
+    """Cross-sections of a surface at several track positions, coloured by S.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+        Parts or thesis mode; each segment (part) drawn for t in [0, 1].
+    S : array_like, shape (n,)
+        Track positions (m), within ``surface.S_range``.
+    ax : matplotlib.axes.Axes, optional
+    samples : int
+        Points per part.
+    cmap : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import Normalize
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7, 3.4), layout="constrained")
+    else:
+        fig = ax.figure
+    S = np.atleast_1d(np.asarray(S, dtype=float))
+    norm = Normalize(1000 * S.min(), 1000 * S.max() if S.max() > S.min() else 1000 * S.min() + 1)
+    colours = plt.get_cmap(cmap)
+    t = np.linspace(0.0, 1.0, samples)
+    for Sv in S:
+        for part in range(surface.n_segments):
+            p = 1000 * surface.local_point(part, t, Sv)
+            ax.plot(p[:, 0], p[:, 1], color=colours(norm(1000 * Sv)), lw=1)
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=colours), ax=ax, label="S (mm)", shrink=0.85)
+    ax.set(aspect="equal", xlabel="y (mm), to the left", ylabel="z (mm)",
+           title=f"sections at {S.size} positions")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def plot_longitudinal(surfaces, v, S, ax=None, *, labels=None, coordinate=1):
+    """One coordinate of the surface point of fixed lateral parameter v, against S.
+
+    The curve S ↦ z(S, v) (or y) of each parts-mode surface, and the
+    resampled slice points at v (black dots) of the first: where the slice
+    spacing is very uneven, a not-a-knot spline in S swings far outside them.
+
+    Parameters
+    ----------
+    surfaces : sequence of PartsSurface
+        Built from the same slices.
+    v : float
+        Lateral parameter (resampled-point index), 0 … N − 1.
+    S : array_like, shape (n,)
+        Track positions (m), within every surface's ``S_range``.
+    ax : matplotlib.axes.Axes, optional
+    labels : sequence of str, optional
+        One per surface; default the longitudinal scheme.
+    coordinate : {0, 1}
+        0 for y, 1 for z.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(9, 3.2), layout="constrained")
+    else:
+        fig = ax.figure
+    surfaces = list(surfaces)
+    labels = [s.longitudinal for s in surfaces] if labels is None else list(labels)
+    S = np.asarray(S, dtype=float)
+    for surf, label in zip(surfaces, labels):
+        ax.plot(S, 1000 * surf.local_point_v(np.full_like(S, v), S)[:, coordinate], label=label)
+    first = surfaces[0]
+    S_k = np.asarray(first.S_sections)
+    inside = (S_k >= S.min()) & (S_k <= S.max())
+    if float(v).is_integer():
+        ax.plot(S_k[inside], 1000 * first.resampled[inside, int(v), coordinate], "ko", ms=4, label="slices")
+    name = "yz"[coordinate]
+    ax.set(xlabel="S (m)", ylabel=f"{name} (mm)", title=f"{name}(S, v) at v = {v:g} along the track")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small")
     return fig
