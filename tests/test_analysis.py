@@ -41,3 +41,25 @@ def test_spline_choice_numbers_against_direct_checks(demo_switch):
     # a profile kind without curvature cannot be segmented: reported, not raised
     bad = analysis.spline_choice_numbers(track.right, sections, profile="linear")
     assert not bad["ok"] and "zero everywhere" in bad["error"]
+
+
+def test_longitudinal_excursion_against_dense_sampling():
+    import warnings
+
+    slices = ss.read_slices(ss.demo.contact_path("uk_interrupt_v1.slcs"), profile_scale=1000.0).subset(range(7, 20))
+    S = slices.S.copy()
+    S[6:] += 2.0
+    stretched = slices.moved(S)
+    published = ss.PartsSurface(stretched, longitudinal="not-a-knot")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ss.SwitchSurfWarning)
+        adaptive = ss.PartsSurface(stretched)
+    v = 94
+    SS = np.linspace(S[5], S[6], 20001)[1:-1]
+    for surf in (published, adaptive):
+        z = surf.local_point_v(np.full_like(SS, v), SS)[:, 1]
+        ends = surf.resampled[5:7, v, 1]
+        brute = max(0.0, z.max() - ends.max(), ends.min() - z.min())
+        assert analysis.longitudinal_excursion(surf, v, 5) == pytest.approx(brute, rel=1e-4, abs=1e-15)
+    assert analysis.longitudinal_excursion(published, v, 5) > 0.08    # tens of millimetres
+    assert analysis.longitudinal_excursion(adaptive, v, 5) == 0.0      # PCHIP slopes at a sparse interval

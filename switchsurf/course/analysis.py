@@ -9,7 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["SMOOTHING_LAM", "demo_switch", "demo_surface", "profile_overshoot", "noisy_section", "with_kind",
-           "normal_angle", "spline_choice_numbers", "spline_choice_table", "format_choice_row", "CHOICE_HEADER"]
+           "normal_angle", "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
+           "format_choice_row", "CHOICE_HEADER"]
 
 
 def demo_switch():
@@ -68,6 +69,39 @@ def profile_overshoot(section, per_interval=16):
     excess = np.maximum(zz - hi, lo - zz).clip(min=0.0)
     i = int(np.argmax(excess))
     return float(excess.ravel()[i]), float(yy.ravel()[i])
+
+
+def longitudinal_excursion(surface, v, k, *, coordinate=1, samples=400):
+    """Largest excursion (m) of a parts-mode surface between slices k and k + 1 at fixed v.
+
+    At an integer v the surface passes through the resampled points of both
+    slices; a longitudinal scheme that "does not overshoot" keeps
+    S ↦ z(S, v) within [min(z_k, z_k+1), max(z_k, z_k+1)] on the open
+    interval (S_k, S_k+1). A not-a-knot spline across a long interval beside
+    short ones swings far outside.
+
+    Parameters
+    ----------
+    surface : PartsSurface
+    v : int
+        Resampled-point index, 0 … N − 1, present in both slices.
+    k : int
+        Interval between slices k and k + 1.
+    coordinate : {0, 1}
+        0 for y, 1 for z.
+    samples : int
+        Positions sampled inside the interval.
+
+    Returns
+    -------
+    float
+        Metres (>= 0).
+    """
+    S_k = surface.S_sections
+    S = S_k[k] + (S_k[k + 1] - S_k[k]) * np.arange(1, samples + 1) / (samples + 1)
+    x = surface.local_point_v(np.full_like(S, v), S)[:, coordinate]
+    ends = surface.resampled[k:k + 2, int(v), coordinate]
+    return float(max(0.0, np.max(x - ends.max()), np.max(ends.min() - x)))
 
 
 def noisy_section(section, noise=0.0, seed=0, **options):
