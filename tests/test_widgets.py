@@ -213,3 +213,82 @@ def test_spline_choice_widget_against_direct_checks(demo_switch, demo_surface):
     yy = np.linspace(sec.segment_ends(0)[1], sec.segment_ends(0)[0], 7)
     np.testing.assert_allclose(surf.height(sec.S, yy), sec(yy), rtol=0, atol=1e-12)
     assert row["normal_jump"] > 1e-5                      # C⁰ in S: the normal kinks at the sections
+
+
+# ------------------------------------------------------------ notebook 08: a real crossing
+@pytest.fixture(scope="module")
+def uk_crossing():
+    slices = ss.read_slices(ss.demo.contact_path("uk_interrupt_v1.slcs"), profile_scale=1000.0)
+    return ss.PartsSurface(slices)
+
+
+def _polyline_distance(points, polyline):
+    """Distance (m) of each point (n, 2) to a polyline (m, 2), by brute force over its segments."""
+    a, b = polyline[:-1], polyline[1:]
+    ab = b - a
+    t = np.clip(np.einsum("nmi,mi->nm", points[:, None] - a[None], ab) / np.einsum("mi,mi->m", ab, ab), 0, 1)
+    nearest = a[None] + t[..., None] * ab[None]
+    return np.linalg.norm(points[:, None] - nearest, axis=-1).min(axis=1)
+
+
+def test_crossing_widget_section_between_slices(uk_crossing):
+    surf, sl = uk_crossing, uk_crossing.slices
+    w = widgets.crossing_widget(surf)
+    control = w.controls["S"]
+    assert control.continuous_update is False
+    # the slider runs from the first to the last slice and through both blend zones
+    assert control.min == pytest.approx(sl.S[0] - surf.blend_length[0])
+    assert control.max == pytest.approx(sl.S[-1] + surf.blend_length[1])
+    for S in (0.05, 0.116, sl.S[7] + 1e-4, 0.150, 0.175):
+        res = w.set(S=S)
+        k = int(np.searchsorted(sl.S, res["S"]) - 1)
+        assert sl.S[k] < res["S"] < sl.S[k + 1] and res["neighbours"] == (k, k + 1)
+        # a part exists between two slices exactly where both have it
+        np.testing.assert_array_equal(res["present"], sl.present[k] & sl.present[k + 1])
+        assert res["parts"] == np.flatnonzero(sl.present[k] & sl.present[k + 1]).tolist()
+        for p in range(sl.n_parts):
+            if p in res["parts"]:
+                np.testing.assert_allclose(res["points"][p], surf.local_point(p, res["t"], res["S"]),
+                                           rtol=0, atol=1e-13)
+            else:
+                assert np.all(np.isnan(res["points"][p]))
+        shown = res["points"][res["present"]].reshape(-1, 2)
+        assert res["y_range"] == (shown[:, 0].min(), shown[:, 0].max())
+        assert res["z_range"] == (shown[:, 1].min(), shown[:, 1].max())
+        # the printed lines say the same, rounded
+        out = w.stdout.splitlines()
+        parts_line = [ln for ln in out if ln.startswith("parts present:")][-1]
+        assert parts_line.split(":")[1].split("(")[0].replace(" ", "") == ",".join(map(str, res["parts"]))
+        section_line = [ln for ln in out if ln.startswith("section:")][-1]
+        printed = [float(v) for v in re.findall(r"[-+]?\d+\.\d+", section_line)]
+        np.testing.assert_allclose(printed, 1000 * np.array([*res["y_range"], *res["z_range"]]), rtol=0, atol=6e-4)
+    res = w.set(S=0.116)
+    assert res["parts"] == [4, 5]                          # before the nose begins: the wing rail alone
+
+
+def test_crossing_section_at_a_slice_lies_on_the_slice(uk_crossing):
+    surf, sl = uk_crossing, uk_crossing.slices
+    for k in (3, 7, 12):
+        res = views.show_crossing_section(surf, float(sl.S[k]), samples=60)
+        assert res["neighbours"] == (k, k + 1)
+        assert res["parts"] == np.flatnonzero(sl.present[k]).tolist()
+        pts = res["points"][res["present"]].reshape(-1, 2)
+        # within the surface's slice deviation (< 5 µm) plus the chord error of the raw polyline
+        assert _polyline_distance(pts, sl.profiles[k]).max() < 2e-5
+
+
+def test_crossing_section_beyond_the_slices_and_other_raw_slices(uk_crossing, capsys):
+    surf, sl = uk_crossing, uk_crossing.slices
+    before = views.show_crossing_section(surf, sl.S[0] - 0.5 * surf.blend_length[0])
+    assert before["neighbours"] == (0,) and before["parts"] == np.flatnonzero(sl.present[0]).tolist()
+    after = views.show_crossing_section(surf, sl.S[-1] + 0.5)
+    assert after["neighbours"] == (sl.n_slices - 1,) and after["parts"] == list(range(sl.n_parts))
+    # beyond the blend zone the section is the last slice's, swept
+    np.testing.assert_allclose(after["points"], views.show_crossing_section(surf, sl.S[-1])["points"],
+                               rtol=0, atol=1e-13)
+    assert "beyond the slices, end slice 19" in capsys.readouterr().out
+    # other raw slices (every second one) decide the neighbours drawn, not the surface's
+    every_second = sl.subset(range(0, sl.n_slices, 2))
+    res = views.show_crossing_section(surf, 0.150, slices=every_second)
+    k = int(np.searchsorted(every_second.S, 0.150) - 1)
+    assert res["neighbours"] == (k, k + 1) and every_second.S[k] < 0.150 < every_second.S[k + 1]

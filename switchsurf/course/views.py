@@ -16,7 +16,7 @@ from .analysis import (CHOICE_HEADER, format_choice_row, noisy_section, profile_
                        spline_choice_numbers, with_kind)
 
 __all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_node_interpolation",
-           "show_surface", "show_spline_choice"]
+           "show_surface", "show_spline_choice", "show_crossing_section"]
 
 
 def _render(fig):
@@ -464,3 +464,89 @@ def show_spline_choice(curve, sections, profile="cubic", longitudinal="cubic", p
     _render(fig)
     row["figure"] = fig
     return row
+
+
+def show_crossing_section(surface, S, slices=None, samples=80):
+    """The cross-section of a parts-mode surface at S, by part, against the neighbouring raw slices.
+
+    Between slices k and k + 1 a part exists where it is present in both
+    (its coefficient columns are interpolated in S only over runs of slices
+    that have them); before the first and after the last slice the surface
+    is the blend and the sweep of the end slice, with its parts.
+
+    Parameters
+    ----------
+    surface : PartsSurface
+    S : float
+        Track position (m), within ``surface.S_range``.
+    slices : SliceSet, optional
+        The raw slices drawn in grey (and whose positions decide the
+        neighbours); default ``surface.slices``.
+    samples : int
+        Points per part, t from 0 to 1.
+
+    Returns
+    -------
+    dict
+        ``S`` (m); ``neighbours`` (tuple of int: slices k, k + 1 with
+        S_k <= S < S_k+1, or S_k+1 = S at the last slice; the end slice
+        alone beyond the slices);
+        ``present`` (ndarray of bool, shape (n_parts,): the part's interior
+        is defined at S); ``parts`` (list of the present parts); ``t``
+        (samples,); ``points`` (n_parts, samples, 2) local (y, z) in m, from
+        ``surface.local_point(part, t, S)``, NaN for absent parts; ``y_range``
+        and ``z_range`` (m, min and max over the present parts); ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .plotting import SEGMENT_COLOURS
+
+    slices = surface.slices if slices is None else slices
+    S = float(S)
+    S_k = np.asarray(slices.S)
+    n = S_k.size
+    if S < S_k[0]:
+        neighbours = (0,)
+    elif S > S_k[-1]:
+        neighbours = (n - 1,)
+    else:
+        k = int(np.clip(np.searchsorted(S_k, S, side="right") - 1, 0, n - 2))
+        neighbours = (k, k + 1)
+    t = np.linspace(0.0, 1.0, samples)
+    points = np.stack([surface.local_point(part, t, S) for part in range(surface.n_segments)])
+    # a part's ends are shared with its neighbours, so presence is read off its interior
+    present = np.all(np.isfinite(points[:, 1:-1]), axis=(1, 2))
+    points[~present] = np.nan
+    parts = np.flatnonzero(present).tolist()
+    shown = points[present].reshape(-1, 2)
+    y_range = (float(np.nanmin(shown[:, 0])), float(np.nanmax(shown[:, 0]))) if parts else (np.nan, np.nan)
+    z_range = (float(np.nanmin(shown[:, 1])), float(np.nanmax(shown[:, 1]))) if parts else (np.nan, np.nan)
+    absent = [p for p in range(surface.n_segments) if p not in parts]
+    where = (" and ".join(f"{k} (S = {1000 * S_k[k]:.3f} mm)" for k in neighbours))
+    print(f"S = {1000 * S:.3f} mm, " + ("between slices " if len(neighbours) == 2 else "beyond the slices, end slice ")
+          + where)
+    print("parts present:", ", ".join(map(str, parts)) or "none",
+          f"(absent: {', '.join(map(str, absent))})" if absent else "(all)")
+    if parts:
+        print(f"section: y from {1000 * y_range[0]:.3f} to {1000 * y_range[1]:.3f} mm, "
+              f"z from {1000 * z_range[0]:.3f} to {1000 * z_range[1]:.3f} mm")
+
+    fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
+    for j, k in enumerate(neighbours):
+        p = 1000 * slices.profiles[k]
+        ax.plot(p[:, 0], p[:, 1], color="0.6" if j == 0 else "0.8", lw=4, zorder=0,
+                label=f"slice {k}, S = {1000 * S_k[k]:.2f} mm")
+    for part in parts:
+        p = 1000 * points[part]
+        ax.plot(p[:, 0], p[:, 1], color=SEGMENT_COLOURS[part % len(SEGMENT_COLOURS)], lw=1.6, label=f"part {part}")
+    every = np.concatenate([1000 * pr for pr in slices.profiles])
+    pad = 3.0
+    ax.set(xlim=(every[:, 0].min() - pad, every[:, 0].max() + pad), ylim=(every[:, 1].min() - pad,
+                                                                       every[:, 1].max() + pad),
+           aspect="equal", xlabel="y (mm), to the left", ylabel="z (mm)",
+           title=f"the surface at S = {1000 * S:.2f} mm by part, the neighbouring slices in grey")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small", ncol=4, loc="lower left")
+    _render(fig)
+    return {"S": S, "neighbours": neighbours, "present": present, "parts": parts, "t": t, "points": points,
+            "y_range": y_range, "z_range": z_range, "figure": fig}

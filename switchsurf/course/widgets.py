@@ -19,12 +19,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..segments import segment_name
-from .views import (show_node_interpolation, show_profile, show_rotation, show_segments, show_spline_choice,
-                    show_surface, show_track_frame)
+from .views import (show_crossing_section, show_node_interpolation, show_profile, show_rotation, show_segments,
+                    show_spline_choice, show_surface, show_track_frame)
 
 __all__ = ["Interactive", "WidgetCallbackError", "slider", "int_slider", "dropdown", "rotation_widget",
            "track_widget", "profile_widget", "segments_widget", "node_interpolation_widget", "surface_widget",
-           "spline_choice_widget"]
+           "spline_choice_widget", "crossing_widget"]
 
 
 class WidgetCallbackError(RuntimeError):
@@ -313,4 +313,37 @@ def spline_choice_widget(curve, sections, profile="cubic", longitudinal="pchip",
         profile=dropdown(list(SPLINE_KINDS), profile, "profile"),
         longitudinal=dropdown(list(SPLINE_KINDS), longitudinal, "longitudinal"),
         parameterisation=dropdown(["y-linear", "arc-length"], parameterisation, "t placed"),
+    )
+
+
+def crossing_widget(surface, S=None, slices=None, step=5e-4):
+    """A slider for S moving the cross-section of a parts-mode surface (notebook 08).
+
+    Parameters
+    ----------
+    surface : PartsSurface
+    S : float, optional
+        Initial position (m); default half-way between the first and last slice.
+    slices : SliceSet, optional
+        Raw slices drawn in grey; default ``surface.slices``.
+    step : float
+        Slider step (m).
+
+    Returns
+    -------
+    Interactive
+        Calls :func:`~switchsurf.course.views.show_crossing_section`. The
+        slider runs from the first to the last slice and through the blend
+        zones beyond them (as far as ``surface.S_range`` allows).
+    """
+    S_k = surface.S_sections
+    lo = max(float(surface.S_range[0]), float(S_k[0]) - surface.blend_length[0])
+    hi = min(float(surface.S_range[1]), float(S_k[-1]) + surface.blend_length[1])
+    S = 0.5 * (float(S_k[0]) + float(S_k[-1])) if S is None else float(S)
+    return Interactive(
+        show_crossing_section,
+        surface=_fixed(surface),
+        S=slider(S, lo, hi, step, "S (m)", ".4f"),
+        slices=_fixed(slices),
+        samples=_fixed(80),
     )
