@@ -145,7 +145,7 @@ class RunningSurface:
     _section_noun = "sections"
 
     # ------------------------------------------------------------ set-up
-    def _init_surface(self, curve, S_sections, ends, blend_length, orientation, S_ends=None):
+    def _init_surface(self, curve, S_sections, ends, blend_length, orientation, targets=(None, None)):
         """Store what the base needs; check ``ends`` and ``blend_length``.
 
         Parameters
@@ -157,9 +157,10 @@ class RunningSurface:
             None: the first and last section spacing.
         orientation : array_like, shape (n_segments,)
             ±1 per segment: the normal is orientation·(r_S × r_t)/|…|.
-        S_ends : (float, float), optional
-            Where the surface's data begin and end: the first and last
-            section, or the incoming and outgoing profiles beyond them.
+        targets : (float or None, float or None)
+            Positions of the end profiles the surface blends into before its
+            first and after its last section (the incoming and outgoing
+            rail), or None (the blend to the end section itself).
         """
         if ends not in ENDS:
             raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
@@ -176,9 +177,24 @@ class RunningSurface:
         self.ends = ends
         self.blend_length = (float(ell[0]), float(ell[1]))
         self._orient = np.asarray(orientation, dtype=float)
-        self.S_ends = (float(S_k[0]), float(S_k[-1])) if S_ends is None else tuple(map(float, S_ends))
+        self._targets_S = tuple(None if T is None else float(T) for T in targets)
+        self.S_ends = tuple(float(S_k[k]) if T is None else T for k, T in zip((0, -1), self._targets_S))
 
     # --------------------------------------------------------------- domain
+    @property
+    def blend_zones(self):
+        """((start, end), (start, end)): where the surface blends into its ends (m), before the
+        first and after the last section — to the incoming/outgoing rail when it has them."""
+        lo, hi = self._spline_range
+        first = (self._targets_S[0], lo) if self._targets_S[0] is not None else (lo - self.blend_length[0], lo)
+        last = (hi, self._targets_S[1]) if self._targets_S[1] is not None else (hi, hi + self.blend_length[1])
+        return first, last
+
+    @property
+    def _spline_range(self):
+        """First and last section the splines in S run through (m)."""
+        return float(self.S_sections[0]), float(self.S_sections[-1])
+
     @property
     def n_sections(self):
         """Number of sections (slices) the surface is built from."""

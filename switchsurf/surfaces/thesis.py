@@ -199,8 +199,8 @@ class SwitchSurface(RunningSurface):
         orient = np.where(np.median(ends_arr[:, :, 1] - ends_arr[:, :, 0], axis=0) > 0, 1.0, -1.0)
         targets = (EndProfile.build(incoming, "incoming", sections, curve, incoming_segments, parameterisation),
                    EndProfile.build(outgoing, "outgoing", sections, curve, outgoing_segments, parameterisation))
-        S_ends = tuple(S_k[k] if tg is None else tg.S for k, tg in zip((0, -1), targets))
-        self._init_surface(curve, S_k, ends, blend_length, orient, S_ends=S_ends)
+        self._init_surface(curve, S_k, ends, blend_length, orient,
+                           targets=tuple(None if tg is None else tg.S for tg in targets))
         self._targets = targets
         self.incoming, self.outgoing = targets
         self.sections = tuple(sections)

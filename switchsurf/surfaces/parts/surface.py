@@ -165,6 +165,8 @@ class PartsSurface(RunningSurface):
         # the normal r_S × r_t points up for a left rail, r_t × r_S for a right one
         orient = np.full(slices.n_parts, -1.0 if self.side == "right" else 1.0)
         self._init_surface(curve, S, ends, blend_length, orient)
+        plain = slices.plain_ends
+        self._targets_S = (float(S[0]) if plain[0] else None, float(S[-1]) if plain[1] else None)
         self.ds = float(ds)
         self.ratio_limit = float(ratio_limit)
         self.approximate = (slices.u_intpol == 2) if approximate is None else bool(approximate)
@@ -239,6 +241,12 @@ class PartsSurface(RunningSurface):
         for a in range(1, nt + 1):                 # d/dt = nseg·d/dv
             D[:, a] *= nseg[:, None, None] ** a
         return D
+
+    @property
+    def _spline_range(self):
+        """The slices the splines in S run through: all but plain-rail end slices (m)."""
+        plain = self.slices.plain_ends
+        return float(self.S_sections[1 if plain[0] else 0]), float(self.S_sections[-2 if plain[1] else -1])
 
     @functools.cached_property
     def _height_index(self):
