@@ -1,0 +1,233 @@
+"""Wheel profiles of revolution, in the track frame's orientation.
+
+A wheel is a surface of revolution about its axle. Its *profile* is a plane
+curve (y_w, z_w) in metres, measured from the profile origin (the point that
+sits on the rail's profile origin when the wheel is centred), with y_w along
+the axle in the direction of the track frame's y (to the left) and z_w up.
+The rolling radius at a profile point is
+
+    r = R0 − z_w,
+
+R0 the nominal radius: the profile origin lies on the circle of radius R0.
+The profile is held as a parametric cubic spline (y_w(s), z_w(s)) in summed
+chord length s (not-a-knot ends), so near-vertical flange faces are fine.
+
+Profile files are in CONTACT's canonical frame: millimetres, y_c towards the
+field side, z_c downwards (out of the wheel, towards the rail; SIMPACK ``.prw``
+files point z the same way). switchsurf's frame has y to the left and z up,
+so a **right** wheel, whose field side is to the right, reads
+
+    y_w = −y_c / 1000,   z_w = −z_c / 1000,
+
+and a **left** wheel, whose field side is to the left, ``y_w = +y_c / 1000``
+(z_w as before) — CONTACT's mirror image. On the Manchester benchmark's S1002
+(``MBench_S1002_v3.prw``) this puts the flange on the gauge side (y_w ≈ +55 mm
+for a right wheel, towards the track centre) with its tip 28 mm below the
+origin (r = R0 + 28 mm), and the tread radius growing towards the flange
+(z_w = −0.52 mm at y_w = +10 mm, +1.96 mm at y_w = −50 mm).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import warnings
+
+import numpy as np
+from scipy import interpolate
+
+from ._deps import DataFormatError, ProfileError, SwitchSurfWarning, clean_profile, read_profile
+
+__all__ = ["WheelProfile", "read_wheel", "SIDES"]
+
+#: Sides a wheel can be on.
+SIDES = ("right", "left")
+
+
+def _check_radius(nominal_radius, path=None):
+    try:
+        r = float(nominal_radius)
+    except (TypeError, ValueError):
+        raise ProfileError(f"nominal_radius = {nominal_radius!r} is not a number", file=path,
+                           fix="give the wheel's nominal rolling radius in metres, e.g. 0.46") from None
+    if not (math.isfinite(r) and r > 0):
+        raise ProfileError(f"nominal_radius = {nominal_radius!r} m must be positive and finite", file=path,
+                           fix="give the wheel's nominal rolling radius in metres, e.g. 0.46")
+    return r
+
+
+def _check_side(side, path=None):
+    if side not in SIDES:
+        raise ProfileError(f"side = {side!r} must be 'right' or 'left'", file=path,
+                           fix="the side of the track the wheel runs on")
+    return side
+
+
+class WheelProfile:
+    """A wheel profile of revolution (see the module docstring for the frame).
+
+    Parameters
+    ----------
+    y, z : array_like, shape (n,)
+        Profile points (m): y_w lateral from the profile origin, positive to
+        the left (track frame), z_w up; r = R0 − z_w is the rolling radius.
+        n >= 4, in order along the profile (either direction).
+    nominal_radius : float
+        R0 (m), the rolling radius at the profile origin.
+    side : {"right", "left"}
+        The side of the track the wheel runs on (recorded; the points are
+        already in the track frame's orientation).
+    path : str, optional
+        The file the points came from, for messages.
+    lines : array_like of int, shape (n,), optional
+        Line of each point in ``path``, for messages.
+
+    Attributes
+    ----------
+    y, z : ndarray, shape (m,)
+        The profile's nodes after cleaning (m), in order of increasing y.
+    s : ndarray, shape (m,)
+        Summed chord length at the nodes (m), from 0.
+    length : float
+        Total arc length (m).
+    nominal_radius : float
+    side : str
+    path : str or None
+    repairs : tuple of str
+        Cleaning applied (merged near-duplicate points), also warned.
+
+    Raises
+    ------
+    ProfileError
+        A non-positive nominal radius, a side other than right/left, points
+        that are not finite, fewer than 4 distinct points, a zig-zag or a
+        loop, or a profile point at or beyond the axle (r <= 0).
+
+    Notes
+    -----
+    The points are checked and cleaned as the rail slices are
+    (:func:`switchsurf.slices.clean_profile`, in CONTACT's frame and mm):
+    points closer than 1e-3 of the largest spacing are merged (with a
+    warning), zig-zags and loops are refused; the nodes are then ordered by
+    increasing y. The spline is C² and passes through every node; a
+    profile that is a straight line (a cone) or a circle (to rounding) is
+    reproduced exactly.
+    """
+
+    def __init__(self, y, z, nominal_radius=0.46, side="right", *, path=None, lines=None):
+        self.path = None if path is None else os.fspath(path)
+        self.nominal_radius = _check_radius(nominal_radius, self.path)
+        self.side = _check_side(side, self.path)
+        y = np.asarray(y, dtype=float)
+        z = np.asarray(z, dtype=float)
+        if y.ndim != 1 or y.shape != z.shape:
+            raise ProfileError(f"y and z must be 1-d arrays of one length, got shapes {y.shape} and {z.shape}",
+                               file=self.path)
+        if y.size < 4:
+            raise ProfileError(f"{y.size} point(s); a wheel profile needs at least 4", file=self.path)
+        sy = -1.0 if self.side == "right" else 1.0
+        # clean in CONTACT's frame (mm, y towards the field side, z down), as the rail slices are
+        yc, zc, lines, repairs = clean_profile(sy * y * 1000.0, -z * 1000.0, lines, path=self.path)
+        y, z = sy * yc / 1000.0, -zc / 1000.0
+        # the order along the profile does not matter for a wheel: not a repair worth a warning
+        repairs = [r for r in repairs if not r.startswith("reversed the point order")]
+        if y[-1] < y[0]:
+            y, z, lines = y[::-1], z[::-1], lines[::-1]
+        r = self.nominal_radius - z
+        if np.any(r <= 0):
+            i = int(np.argmin(r))
+            raise ProfileError(f"profile point y = {y[i]:.6g} m, z = {z[i]:.6g} m lies at or beyond the axle "
+                               f"(rolling radius {r[i]:.6g} m) for nominal_radius = {self.nominal_radius:g} m",
+                               file=self.path, line=int(lines[i]) if self.path else None,
+                               fix="check the unit of the profile (metres here) and the nominal radius")
+        if repairs:
+            warnings.warn(f"{self.path or 'wheel profile'}: " + "; ".join(repairs), SwitchSurfWarning,
+                          stacklevel=2)
+        self.repairs = tuple(repairs)
+        self.y = y
+        self.z = z
+        self.y.setflags(write=False)
+        self.z.setflags(write=False)
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+        self.s = s
+        self.s.setflags(write=False)
+        self.length = float(s[-1])
+        self._spline = interpolate.CubicSpline(s, np.stack([y, z], axis=1), bc_type="not-a-knot")
+
+    # ------------------------------------------------------------ evaluation
+    def point(self, s, nu=0):
+        """Profile point (y_w, z_w)(s), or its nu-th derivative in s.
+
+        Parameters
+        ----------
+        s : array_like, shape (...)
+            Arc length along the profile (m), 0 <= s <= :attr:`length`.
+        nu : int
+            Derivative order (0, 1 or 2).
+
+        Returns
+        -------
+        y, z : ndarray, shape (...)
+            m (per metre of s for derivatives).
+        """
+        p = self._spline(np.asarray(s, dtype=float), nu)
+        return p[..., 0], p[..., 1]
+
+    def radius(self, s):
+        """Rolling radius r(s) = R0 − z_w(s) (m), shape of s."""
+        return self.nominal_radius - self.point(s)[1]
+
+    @property
+    def y_range(self):
+        """(smallest, largest) y_w of the profile (m)."""
+        return float(self.y[0]), float(self.y[-1])
+
+    def __repr__(self):
+        name = f"{os.path.basename(self.path)!r}, " if self.path else ""
+        return (f"WheelProfile({name}{self.side} wheel, R0 = {self.nominal_radius:g} m, {self.y.size} points, "
+                f"y_w = {self.y[0] * 1000:.4g}..{self.y[-1] * 1000:.4g} mm)")
+
+
+def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None):
+    """Read a wheel profile file into a :class:`WheelProfile`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A SIMPACK ``.prw``, MiniProf ``.whl``/``.ban`` or two-column text
+        file (``y z``), in CONTACT's canonical frame: y_c towards the field
+        side, z_c downwards (see the module docstring). Text files are mm
+        unless every coordinate lies within ±1 (then metres, with a warning).
+    nominal_radius : float
+        R0 (m): the rolling radius at the profile origin. Default 0.46 m
+        (CONTACT's NOMRAD = 460 mm for the S1002 benchmark wheel).
+    side : {"right", "left"}
+        The wheel's side of the track: a right wheel reads y_w = −y_c/1000, a
+        left wheel y_w = +y_c/1000; z_w = −z_c/1000 for both.
+    scale : float, optional
+        mm per file unit, overriding the reader's unit (text files only
+        guess it).
+
+    Returns
+    -------
+    WheelProfile
+
+    Raises
+    ------
+    DataFormatError
+        The file does not exist (named) or cannot be read.
+    ProfileError
+        A non-positive nominal radius, an unknown side, or points that do not
+        make a profile (see :class:`WheelProfile`).
+    """
+    path = os.fspath(path)
+    _check_radius(nominal_radius, path)
+    _check_side(side, path)
+    if not os.path.isfile(path):
+        raise DataFormatError("wheel profile file not found" if not os.path.isdir(path)
+                              else "wheel profile path is a folder, not a file", file=path,
+                              fix="check the file name and the folder it is looked for in")
+    prof = read_profile(path, scale=scale)
+    sy = -1.0 if side == "right" else 1.0
+    return WheelProfile(sy * prof.y / 1000.0, -prof.z / 1000.0, nominal_radius, side, path=path,
+                        lines=prof.lines)
