@@ -21,6 +21,7 @@ from .io.contact import read_slcs, read_prr, read_ban, read_txt, read_profile as
 from .io.contact import write_slcs, write_prr  # noqa: F401
 from .slices import SliceSet, read_slices  # noqa: F401
 from .parts import PartsSurface  # noqa: F401
+from .contact import WheelProfile, read_wheel, first_touch, contact_scan, ContactError  # noqa: F401
 from . import demo  # noqa: F401  (ss.demo.load(): the bundled demo switch)
 
 __version__ = "0.1.0"

@@ -1,0 +1,99 @@
+"""Brute-force first touch over a 2-D mesh of the wheel surface (the slow reference).
+
+The same gap G(s, φ) as :mod:`switchsurf.contact.search`, minimised without
+the contact locus: the wheel's lower surface is meshed in profile arc length
+s and circle angle φ, every mesh point is evaluated, the mesh's local minima
+(no lower point among the 8 neighbours) within ``near`` of the lowest are
+kept, and each is zoomed in on by a compass search — a 5 × 5 stencil around
+the best point so far, re-centred on its lowest point, its spacing halved
+whenever the centre is lowest — until the spacing is below ``tol``. No
+derivative is used anywhere, so it is a check on the locus iteration, and
+CONTACT's brute-force option (DISCNS = 5) works the same way. It is slow:
+tens of thousands of height evaluations per position.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .search import FirstTouch, _contact, _Placement, _prepare
+
+__all__ = ["first_touch_brute"]
+
+
+def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, near=0.0005,
+                      ds=1e-3, dx=4e-3, tol=1e-7):
+    """First touch by brute force (module docstring); same arguments and result as ``first_touch``.
+
+    Parameters
+    ----------
+    ds, dx : float
+        Mesh spacing (m) along the profile's arc length and along the
+        circle (dx/R0 in φ).
+    tol : float
+        Final stencil spacing (m, in s and in R0·φ).
+
+    Returns
+    -------
+    FirstTouch
+    """
+    S, y, roll, yaw, pivot, near, given = _prepare(surface, wheel, S, y, roll, yaw, pivot_y, near)
+    if S.size != 1:
+        raise ValueError("first_touch_brute places one wheel")
+    pl = _Placement(surface, wheel, S, y, roll, yaw, pivot)
+    R0 = wheel.nominal_radius
+    s_mesh = np.linspace(0.0, wheel.length, int(np.ceil(wheel.length / ds)) + 1)
+    phi_max = np.arcsin(pl.X_FRACTION)
+    phi_mesh = np.linspace(-phi_max, phi_max, int(np.ceil(2 * phi_max * R0 / dx)) + 1)
+    ss_, pp_ = np.meshgrid(s_mesh, phi_mesh, indexing="ij")
+    G = _gap(pl, ss_.ravel(), pp_.ravel()).reshape(ss_.shape)
+    Gf = np.where(np.isfinite(G), G, np.inf)
+    if not np.isfinite(Gf).any():
+        from .search import ContactError
+        raise ContactError(f"the wheel never meets the rail at S = {S[0]:.6g} m, y = {y[0]:.6g} m", S=float(S[0]))
+    pad = np.pad(Gf, 1, constant_values=np.inf)
+    nbr = np.min([pad[1 + i:pad.shape[0] - 1 + i, 1 + j:pad.shape[1] - 1 + j]
+                  for i in (-1, 0, 1) for j in (-1, 0, 1) if (i, j) != (0, 0)], axis=0)
+    is_min = np.isfinite(Gf) & (Gf <= nbr) & (Gf <= Gf.min() + near + 1e-4)
+    ii, jj = np.nonzero(is_min)
+    s_c, phi_c = s_mesh[ii], phi_mesh[jj]
+    g_c = Gf[ii, jj]
+    hs = np.full(s_c.size, ds)
+    hp = np.full(s_c.size, dx / R0)
+    off = np.arange(-2, 3)
+    lo_s, hi_s = 0.0, wheel.length
+    while np.any((hs > tol) | (hp * R0 > tol)):
+        Sg = np.clip(s_c[:, None, None] + off[None, :, None] * hs[:, None, None], lo_s, hi_s)
+        Pg = np.clip(phi_c[:, None, None] + off[None, None, :] * hp[:, None, None], -phi_max, phi_max)
+        Sg, Pg = np.broadcast_arrays(Sg, Pg)
+        Gg = _gap(pl, Sg.ravel(), Pg.ravel()).reshape(Sg.shape)
+        Gg = np.where(np.isfinite(Gg), Gg, np.inf)
+        flat = Gg.reshape(s_c.size, -1)
+        k = np.argmin(flat, axis=1)
+        better = flat[np.arange(s_c.size), k] < g_c
+        centre = ~better
+        s_c = np.where(better, Sg.reshape(s_c.size, -1)[np.arange(s_c.size), k], s_c)
+        phi_c = np.where(better, Pg.reshape(s_c.size, -1)[np.arange(s_c.size), k], phi_c)
+        g_c = np.where(better, flat[np.arange(s_c.size), k], g_c)
+        hs = np.where(centre, 0.5 * hs, hs)
+        hp = np.where(centre, 0.5 * hp, hp)
+    g_min = float(g_c.min())
+    order = np.argsort(g_c, kind="stable")
+    chosen = []
+    for o in order:
+        if g_c[o] - g_min > near:
+            continue
+        if any(abs(s_c[o] - s_c[c]) < 1e-5 and abs(phi_c[o] - phi_c[c]) < 1e-5 for c in chosen):
+            continue
+        chosen.append(int(o))
+    p = np.zeros(len(chosen), dtype=int)
+    geo = pl.geometry(p, s_c[chosen])
+    ev = pl.evaluate(p, geo, phi_c[chosen], full=True)
+    contacts = [_contact(pl, 0, k, s_c[chosen], geo, None, ev, g_min) for k in range(len(chosen))]
+    return FirstTouch(dz=-g_min, contacts=contacts, S=float(S[0]), shift=float(y[0]), roll=float(roll[0]),
+                      yaw=float(yaw[0]), pivot_y=float(pivot[0]) if given else None, near=near)
+
+
+def _gap(pl, s, phi):
+    p = np.zeros(s.size, dtype=int)
+    return pl.evaluate(p, pl.geometry(p, s), phi)["G"]
