@@ -447,10 +447,11 @@ def _solve_locus(pl, p, g, phi0, tol, maxit=40, multistart=True):
         slope = np.where(np.isfinite(sec) & (sec > 0), sec, res["D"][active])
         with np.errstate(divide="ignore", invalid="ignore"):
             step = -F / slope
+        converged = np.isfinite(step) & (np.abs(step) < tol)
         new = ph + step
         bad = ~np.isfinite(new) | (new <= lo[active]) | (new >= hi[active])
         new = np.where(bad, 0.5 * (lo[active] + hi[active]), new)
-        done = (np.abs(new - ph) < tol) | (hi[active] - lo[active] < tol)
+        done = converged | (hi[active] - lo[active] < tol)
         active = active[~done]
         new = new[~done]
         if active.size == 0:
@@ -528,13 +529,26 @@ def _samples(wheel, ds):
     return np.linspace(0.0, wheel.length, n + 1)
 
 
-def _lateral_extent(surface, S):
-    """(y_min, y_max) of the rail's material at each S (m); NaN where none."""
+def _lateral_extent(surface, S, window, n_t=17):
+    """(y_min, y_max) of the rail's material within ``window`` of each S (m); NaN where none.
+
+    Sampled with ``local_point`` on n_t points of every segment (part) at
+    S − window, S − window/2, …, S + window (within ``S_range``): a part's ends
+    (``segment_boundaries``) need not be its lateral extremes in parts mode,
+    and a nose may begin ahead of the wheel centre.
+    """
+    lo, hi = surface.S_range
+    m = surface.n_segments
+    shifts = np.linspace(-1.0, 1.0, 5) * window
+    Sq = np.clip(S[:, None] + shifts[None, :], lo, hi)                     # (n, 5)
+    t = np.linspace(0.0, 1.0, n_t)
+    seg = np.repeat(np.arange(m), n_t)
+    tt = np.tile(t, m)
     with np.errstate(invalid="ignore"):
-        b = surface.segment_boundaries(S)
+        y = surface.local_point(seg[None, None, :], tt[None, None, :], Sq[:, :, None])[..., 0]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)      # all-NaN rows: no material there
-        return np.nanmin(b, axis=-1), np.nanmax(b, axis=-1)
+        return np.nanmin(y, axis=(1, 2)), np.nanmax(y, axis=(1, 2))
 
 
 def _illinois(pl, cand, tol_s, tol_phi, tol_g=1e-12, maxit=60):
@@ -622,11 +636,11 @@ def _search(surface, wheel, S, y, roll, yaw, pivot, near, pivot_given=True, *, d
     s_grid = _samples(wheel, ds)
     M = s_grid.size
     # lateral place of each profile point at x = 0 (exact without yaw), against the rail's extent at S
-    y_lo, y_hi = _lateral_extent(surface, S)
+    y_lo, y_hi = _lateral_extent(surface, S, _Placement.X_FRACTION * pl.R0)
     yw_grid, _ = wheel.point(s_grid)
     Ypos = (pl.C[:, None, 1] + pl.R[:, None, 1, 1] * (yw_grid[None, :] - pivot[:, None])
             + pl.R[:, None, 1, 2] * (-(pl.R0 - wheel.point(s_grid)[1]))[None, :])
-    margin = 0.01
+    margin = 0.005
     inside = (Ypos >= y_lo[:, None] - margin) & (Ypos <= y_hi[:, None] + margin)
     inside &= np.isfinite(y_lo)[:, None]
     P, I = np.nonzero(inside)
