@@ -1,0 +1,174 @@
+"""Speed of the first-touch search on the UK crossing, against brute force run alongside.
+
+Run ``python benchmarks/bench_contact.py`` (``--quick`` for fewer positions,
+``--accuracy`` to print the closed-form and CONTACT comparisons too).
+
+1. ``contact_scan`` (contact locus) of the S1002 wheel over
+   ``uk_interrupt_v2.slcs`` (20 slices, 11 features, interruptions), at
+   positions spread over the whole S range and lateral shifts of −3, 0 and
+   +3 mm. Goal: >= 200 positions per second at 0.5 µm accuracy in dz.
+2. Baseline: ``first_touch_brute`` — every point of a 1 mm × 4 mm mesh of
+   the wheel's lower surface, then a derivative-free compass search around
+   every mesh minimum — on a subset of the same positions, with its final
+   stencil (20 µm) chosen so that its dz is good to 0.5 µm as well; the
+   two agree on every compared position (printed).
+3. The share of the locus search's time spent in ``rail_height`` (the
+   surfaces' ``locate`` and ``local_point``), and what the search would reach
+   with a faster native height: it needs the points per position printed,
+   and runs at 1 / (t_rest + points · t_height).
+
+Timings are the best of interleaved repetitions (``_timing``), so a busy
+machine slows the search and its baseline alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import time
+import warnings
+
+import numpy as np
+
+import switchsurf as ss
+from switchsurf.contact import contact_scan, height_statistics, read_wheel
+from switchsurf.contact.brute import first_touch_brute
+
+from _timing import best_interleaved, machine
+
+DATA = pathlib.Path(ss.__file__).resolve().parent / "data" / "contact"
+
+
+def load():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ss.SwitchSurfWarning)
+        surf = ss.SwitchSurface.from_slices(DATA / "uk_interrupt_v2.slcs", profile_scale=1000.0)
+    return surf, read_wheel(DATA / "MBench_S1002_v3.prw", nominal_radius=0.46)
+
+
+def speed(quick):
+    surf, wheel = load()
+    lo, hi = surf.S_range
+    n_S = 40 if quick else 134
+    S = np.repeat(np.linspace(lo + 1e-3, hi - 1e-3, n_S), 3)
+    y = np.tile([-0.003, 0.0, 0.003], n_S)
+    n_brute = 6 if quick else 15
+    pick = np.linspace(0, S.size - 1, n_brute).round().astype(int)
+    repeat = 2 if quick else 3
+
+    contact_scan(surf, wheel, S=S[:6], y=y[:6])              # build the surface's lookup tables once
+    scan = {}
+
+    def locus():
+        scan["r"] = contact_scan(surf, wheel, S=S, y=y)
+
+    def brute():
+        scan["b"] = [first_touch_brute(surf, wheel, S[i], y[i], tol=2e-5) for i in pick]
+
+    t_locus, t_brute = best_interleaved([locus, brute], repeat)
+    rate, rate_b = S.size / t_locus, n_brute / t_brute
+    height_statistics(reset=True)
+    t0 = time.perf_counter()
+    r = contact_scan(surf, wheel, S=S, y=y)
+    t_again = time.perf_counter() - t0
+    st = height_statistics()
+    diff = np.array([r.dz[i] - b.dz for i, b in zip(pick, scan["b"])])
+    same_n = all(r.n_contacts[i] == b.n_contacts for i, b in zip(pick, scan["b"]))
+    share = st["seconds"] / t_again
+    pts = st["points"] / S.size
+    t_h = st["seconds"] / st["points"]
+    t_rest = (t_again - st["seconds"]) / S.size
+
+    print(f"\n1. contact_scan, S1002 on uk_interrupt_v2.slcs, {S.size} positions (S over [{lo:.4f}, {hi:.4f}] m, "
+          f"y = -3, 0, +3 mm): {t_locus:.3f} s -> {rate:.0f} positions/s; goal >= 200 -> "
+          f"{'met' if rate >= 200 else 'NOT met'}")
+    print(f"   contacts per position: {np.bincount(r.n_contacts).tolist()} (index = count)")
+    print(f"2. baseline first_touch_brute (1 mm x 4 mm mesh + compass search to 20 um), {n_brute} of the "
+          f"positions: {t_brute / n_brute * 1e3:.1f} ms each -> {rate_b:.1f} positions/s; ratio locus / brute = "
+          f"{rate / rate_b:.0f}")
+    print(f"   dz locus - brute on those positions: max |diff| = {np.abs(diff).max() * 1e9:.2f} nm "
+          f"(goal < 500 nm); same number of contacts: {same_n}")
+    print(f"3. time in rail_height: {share * 100:.0f} % ({st['points'] / 1e3:.1f}k points in {st['calls']} calls, "
+          f"{t_h * 1e6:.2f} us per point, {pts:.0f} points per position); the rest of the search: "
+          f"{t_rest * 1e6:.0f} us per position")
+    for t_native in (2e-6, 1e-6, 0.25e-6):
+        print(f"   with a native height+gradient at {t_native * 1e6:.2f} us per point: "
+              f"~{1 / (t_rest + pts * t_native):.0f} positions/s")
+
+
+def accuracy():
+    """Closed-form and CONTACT comparisons (the tests assert them; this prints the numbers)."""
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+    import test_contact as tc                                   # the closed forms live with their tests
+
+    print("\naccuracy (first_touch against closed forms and CONTACT, errors)")
+    rows = []
+    for mode, build in sorted(tc.BUILDERS.items()):
+        surf = build(tc.crown(0.3))
+        cyl = ss.WheelProfile(np.linspace(-0.07, 0.07, 141), np.zeros(141), nominal_radius=tc.R0)
+        cone = tc.cone_wheel(1 / 20)
+        for roll, shift in ((0.02, 0.004), (-0.015, -0.003)):
+            t = ss.first_touch(surf, cyl, 0.5, shift, roll=roll, pivot_y=tc.PIVOT)
+            ys, zs = -0.3 * np.sin(roll), 0.3 * np.cos(roll) - 0.3
+            dz = zs - tc.R0 + tc.R0 * np.cos(roll) - np.tan(roll) * (ys - shift - tc.PIVOT - tc.R0 * np.sin(roll))
+            c = t.contacts[0]
+            rows.append((mode, f"cylinder/crown roll {roll}", t.dz - dz,
+                         max(abs(c.x - 0.5), abs(c.y - ys), abs(c.z - zs)), c.angle - roll))
+        for roll, yaw, shift in ((0.01, 0.004, -0.002), (-0.008, -0.006, 0.003)):
+            t = ss.first_touch(surf, cone, 0.5, shift, roll=roll, yaw=yaw, pivot_y=tc.PIVOT)
+            dz, X, beta, _ = tc.cone_on_crown(0.5, shift, roll, yaw, 1 / 20, 0.3, tc.PIVOT)
+            c = t.contacts[0]
+            rows.append((mode, f"cone/crown roll {roll} yaw {yaw}", t.dz - dz,
+                         np.abs(np.array([c.x, c.y, c.z]) - X).max(), c.angle - beta))
+        prof = tc.flat()
+        fs = (build(prof, rise=0.1) if mode == "parts"
+              else build(prof, rise=0.1, breakpoints=[prof[0][0], prof[0][-1]]))
+        t = ss.first_touch(fs, tc.barrel_wheel(0.2), 0.5, 0.0)
+        x = 0.5 + tc.R0 * np.sin(np.arctan(0.1))
+        c = t.contacts[0]
+        rows.append((mode, "barrel/flat rising 1:10", t.dz - (0.05 + tc.R0 * (np.sqrt(1.01) - 1)),
+                     max(abs(c.x - x), abs(c.y), abs(c.z - x / 10)), c.angle))
+        y, z, joins = tc.two_crowns()
+        ts = build((y, z)) if mode == "parts" else build((y, z), breakpoints=[y[0], joins[0], joins[1], y[-1]])
+        t = ss.first_touch(ts, tc.barrel_wheel(0.5), 0.5, 0.001)
+        dzs = [top - 0.08 - 0.5 + np.sqrt(0.58 ** 2 - (0.001 - cc) ** 2) for top, cc in ((0.0, -0.02), (-2e-4, 0.02))]
+        Y = (0.08 * 0.001 + 0.5 * -0.02) / 0.58
+        c = t.contacts[0]
+        rows.append((mode, "two crowns (first contact)", t.dz - max(dzs),
+                     max(abs(c.x - 0.5), abs(c.y - Y), abs(c.z - (np.sqrt(0.08 ** 2 - (Y + 0.02) ** 2) - 0.08))),
+                     c.angle - np.arcsin((Y - 0.001) / 0.5)))
+        rows.append((mode, "two crowns (second gap)", t.contacts[1].gap - abs(dzs[0] - dzs[1]), np.nan, np.nan))
+    print(f"   {'mode':6s} {'case':34s} {'dz error (m)':>13s} {'point (m)':>10s} {'angle (rad)':>12s}")
+    for mode, case, edz, ept, eang in rows:
+        print(f"   {mode:6s} {case:34s} {edz:+13.1e} {ept:10.1e} {eang:+12.1e}")
+    surf_c = tc.contact_surface("cross_nose.slcs")
+    surf_w = tc.contact_surface("wing_rail.slcs")
+    wheel = tc.s1002()
+    tn = ss.first_touch(surf_c, wheel, 0.0)
+    tw = ss.first_touch(surf_w, wheel, 0.1)
+    zn = -2.1275 - 0.03368 / np.cos(0.0198)
+    zw = 0.6589 - 0.03453 / np.cos(0.0774)
+    print(f"   CONTACT cross_locus: dz {tn.dz * 1e3:.7f} mm, z0 = {zn:.7f} mm -> diff {(tn.dz + zn / 1e3) * 1e9:+.1f} nm;"
+          f" contact {tn.contacts[0].x_wheel * 1e3:.3f} mm ahead (CONTACT's patch 45.758)")
+    print(f"   CONTACT wing_locus:  dz {tw.dz * 1e3:.7f} mm, z0 = {zw:.7f} mm -> diff {(tw.dz + zw / 1e3) * 1e9:+.1f} nm")
+    uk = tc.contact_surface("uk_crossing.slcs", longitudinal="not-a-knot")
+    Y = np.array(sorted(tc.UK_Z0))
+    sc = contact_scan(uk, wheel, S=0.239, y=-Y / 1000)
+    d = sc.dz + np.array([tc.UK_Z0[v] for v in Y]) / 1000
+    print(f"   CONTACT mbench_locus (8 shifts, z_cnt0 printed to 0.1 um): max |diff| {np.abs(d).max() * 1e9:.0f} nm")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--accuracy", action="store_true")
+    args = ap.parse_args()
+    print(machine())
+    speed(args.quick)
+    if args.accuracy:
+        accuracy()
+
+
+if __name__ == "__main__":
+    main()
