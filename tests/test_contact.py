@@ -395,6 +395,59 @@ def test_uk_crossing_first_touch_matches_contact():
     assert np.all(np.diff(scan.second_gap) < 0) and 20e-6 < scan.second_gap.min() < scan.second_gap.max() < 45e-6
 
 
+#: CONTACT's first-contact heights on the UK crossing at s = 239 mm past the transfer, where the nose
+#: carries the wheel (mbench_locus.ref_out, cases 23-26, the "0, NR" line after " Case k").
+UK_Z0_NOSE = {1.03: -0.2886, 1.04: -0.2920, 1.05: -0.2953, 1.06: -0.2987}
+
+
+def test_uk_crossing_nose_first_touch_matches_contact():
+    """As above, mbench_locus cases 23–26 (Y_WS = 1.03 … 1.06 mm): the nose touches first, 4.6 mm ahead."""
+    surf = contact_surface("uk_crossing.slcs", longitudinal="not-a-knot")
+    Y = np.array(sorted(UK_Z0_NOSE))
+    scan = contact_scan(surf, s1002(), S=0.239, y=-Y / 1000)
+    assert np.abs(scan.dz + np.array([UK_Z0_NOSE[v] for v in Y]) / 1000).max() < 0.5e-6
+    assert np.all(np.abs(scan.y - 0.02825) < 0.2e-3) and np.all(np.abs(scan.angle + 0.324) < 0.01)
+
+
+def test_uk_interrupt_tread_first_touch_matches_contact():
+    """CONTACT's mbench_intrup (commit d431cdb): S1002 on uk_interrupt_v2.slcs, Y_WS = 0.78 mm, s = 110–112 mm.
+
+    mbench_intrup.inp: line 7 CONFIG 1 (right wheel), line 14 RAILY0 = 750 mm,
+    line 15 'uk_interrupt_v2.slcs', SCALE 1000, line 17 FBDIST 1360, FBPOS −70,
+    NOMRAD 460, line 19 S = 110 mm, Y = 0.78 mm, Z = −0.87 mm (position
+    prescribed, locus method: DISCNS 2 on line 8), then S = 111, 112 mm. mbench_intrup.ref_out: case 1 line 82
+    Z_WS = −0.8700, line 96 DELTCP = −0.0500, line 109 APPROACH = 2.809E-02;
+    cases 2 and 3 the same block with APPROACH 2.810E-02. z0 = Z − pen/cos δ.
+    """
+    surf = contact_surface("uk_interrupt_v2.slcs")
+    scan = contact_scan(surf, s1002(), S=[0.110, 0.111, 0.112], y=-0.78e-3)
+    z0 = -0.87 - np.array([0.02809, 0.02810, 0.02810]) / math.cos(0.05)
+    assert np.abs(scan.dz + z0 / 1000).max() < 0.5e-6
+    assert np.all(np.abs(scan.y + 0.02948) < 0.2e-3) and np.all(scan.n_contacts == 1)
+
+
+def test_uk_interrupt_gauge_face_first_touch_is_near_contact_brute_force():
+    """CONTACT's two_patches (commit d431cdb): s = 160 mm, Y_WS = 3.52 mm on uk_interrupt_v2, brute force.
+
+    two_patches.inp line 19: S = 160 mm, Y = 3.52 mm, FZ prescribed; line 8
+    DISCNS 5 (CONTACT's brute-force search on its 0.2 mm grid).
+    two_patches.ref_out line 39, "0, NR, z_ws, Fz: −0.9535  0.000": first
+    contact at z0 = −0.9535 mm, on the nose's gauge face (patch 2, DELTCP
+    −0.764).
+    Here the first touch is on that face at 44.6°, 4.0 mm ahead, and lies
+    1.05 µm lower (dz 0.95245 mm); the derivative-free mesh search on the
+    same surface and wheel gives the same 0.95245 mm, so the difference is
+    in the geometry (on a 45° face 1 µm of lateral difference in either
+    profile is 1 µm of height), not the search: checked here to 1.5 µm.
+    """
+    surf = contact_surface("uk_interrupt_v2.slcs")
+    touch = first_touch(surf, s1002(), 0.160, -3.52e-3)
+    assert abs(touch.dz - 0.9535e-3) < 1.5e-6
+    c = touch.contacts[0]
+    assert abs(c.angle + 0.7786) < 0.01 and abs(c.y - 0.0318) < 0.5e-3 and abs(c.x_wheel - 0.0040) < 0.5e-3
+    assert touch.n_contacts == 2 and abs(touch.contacts[1].y + 0.0307) < 0.5e-3        # and the wing rail
+
+
 def test_left_side_is_the_mirror_image():
     """A left wheel on the mirrored slices (side='left': y = +y_c) at −y gives the right-side result."""
     d = contact_dir()
@@ -423,6 +476,15 @@ def test_locus_agrees_with_brute_force_on_uk_interrupt(S):
     assert fast.n_contacts == slow.n_contacts
     for a, b in zip(fast.contacts, slow.contacts):
         assert abs(a.x - b.x) < 1e-4 and abs(a.y - b.y) < 1e-4 and abs(a.gap - b.gap) < 0.05e-6
+
+
+def test_docstring_example_runs():
+    import doctest
+
+    from switchsurf.contact import search
+
+    result = doctest.testmod(search)
+    assert result.attempted > 0 and result.failed == 0
 
 
 def test_scan_equals_single_positions():
@@ -517,9 +579,19 @@ def test_rail_height_gradient_on_real_data_against_finite_differences():
 
 
 def test_rail_height_is_nan_without_material_in_both_modes():
-    for surf in (parts_surface(crown(0.3)), thesis_surface(crown(0.3))):
-        z, zS, zy = rail_height(surf, [0.5, 0.5, 2.0], [0.0, 0.2, 0.0])   # on, beside, beyond S_range
-        assert np.isfinite(z[0]) and np.all(np.isnan(z[1:])) and np.all(np.isnan(zS[1:]))
+    """NaN beside the rail, and beyond S_range where the surface refuses (thesis mode beyond its curve).
+
+    Parts mode's swept ends answer beyond its slices (CONTACT's constant
+    extrapolation), with a zero S-slope.
+    """
+    parts, thesis = parts_surface(crown(0.3), rise=0.1), thesis_surface(crown(0.3), rise=0.1)
+    for surf in (parts, thesis):
+        z, zS, zy = rail_height(surf, [0.5, 0.5], [0.0, 0.2])        # on, beside the rail
+        assert np.isfinite(z[0]) and np.isnan(z[1]) and np.isnan(zS[1]) and np.isnan(zy[1])
+    z, zS, zy = rail_height(thesis, [2.0], [0.0])
+    assert np.isnan(z[0]) and np.isnan(zS[0])
+    z, zS, zy = rail_height(parts, [1.2], [0.0])
+    assert abs(z[0] - 0.1) < 1e-12 and zS[0] == 0.0
 
 
 # ===================================================================== wheels

@@ -60,9 +60,12 @@ The search
    bound g from below there; brackets whose bound is within ``near`` of the
    lowest point are refined.
 3. Refinement: Illinois regula falsi on g′(s) = 0 inside the bracket, each
-   step with a tight locus solve (|Δφ| < 1e-11), to |Δs| < 1e-9 m: a true
-   stationary point of G in both s and φ (or the crease where g′ jumps).
-   A bracket at a rail end is narrowed to the end by bisection.
+   step with a tight locus solve (|Δφ| < 1e-11), until the bracket is
+   narrower than 1e-9 m or the tangents at its ends show that g cannot fall
+   more than 1e-12 m below the best point: a true stationary point of G in
+   both s and φ (or the crease where g′ jumps). A bracket at a rail end is
+   narrowed to the end by bisection. The lowest grid point also competes, so
+   a flat (degenerate) minimum without a sign change is not lost.
 
 The rail height and its gradient come from one function, :func:`rail_height`,
 built on the surfaces' public ``locate`` and ``local_point``.
@@ -77,8 +80,9 @@ Limits
 - The track frame is treated as Cartesian over the contact's distance from
   the wheel centre: exact on straight track; on a curve of radius R_c the
   neglected terms are of order x²/R_c (4 µm at x = 50 mm, R_c = 300 m).
-- The surface is used only within its ``S_range``; wheel points beyond it see
-  no rail.
+- The wheel's position S must lie within the surface's ``S_range``; its
+  points beyond it see what the surface gives there (parts mode's swept
+  ends: CONTACT's constant extrapolation), or no rail where it refuses.
 """
 
 from __future__ import annotations
@@ -151,54 +155,71 @@ def rail_height(surface, S, y):
     Returns
     -------
     z, dz_dS, dz_dy : ndarray, broadcast shape of S and y
-        Height (m) and its slopes; NaN where there is no material: S outside
-        ``S_range``, y beyond the rail's lateral extent, or an absent part.
+        Height (m) and its slopes; NaN where there is no material: y beyond
+        the rail's lateral extent, an absent part, or S where the surface
+        refuses to answer.
 
     Notes
     -----
     Parts mode's ``locate`` reports missing material itself
     (``missing="nan"``). Thesis mode's raises beyond the lateral extent, so
     the points outside ``segment_boundaries(S)`` are masked first and never
-    passed to it. This is the only place the contact search reads the
-    surface's shape; when the surfaces offer a native
-    ``height(S, y, gradient=True)``, only this body changes.
+    passed to it. Beyond ``S_range`` a surface answers as its ``ends`` say
+    (parts mode's swept ends are CONTACT's constant extrapolation); where it
+    refuses (``ends="error"``, beyond the track curve) the height is NaN.
+    This is the only place the contact search reads the surface's shape;
+    when the surfaces offer a native ``height(S, y, gradient=True)``, only
+    this body changes.
     """
     t0 = time.perf_counter()
     S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
     shape = S.shape
     Sf, yf = S.ravel(), y.ravel()
-    z = np.full(Sf.size, np.nan)
-    dS = np.full(Sf.size, np.nan)
-    dy = np.full(Sf.size, np.nan)
+    out = np.full((3, Sf.size), np.nan)
     lo, hi = surface.S_range
-    idx = np.flatnonzero(np.isfinite(Sf) & np.isfinite(yf) & (Sf >= lo) & (Sf <= hi))
-    if idx.size:
-        Sq, yq = Sf[idx], yf[idx]
-        if _locate_takes_missing(surface):
-            seg, t = surface.locate(Sq, yq, missing="nan")
-            keep = seg >= 0
-        else:
-            with np.errstate(invalid="ignore"):
-                b = surface.segment_boundaries(Sq)
-            keep = (yq >= np.nanmin(b, axis=-1)) & (yq <= np.nanmax(b, axis=-1))
-            seg = np.full(idx.size, -1)
-            t = np.full(idx.size, np.nan)
-            if np.any(keep):
-                seg[keep], t[keep] = surface.locate(Sq[keep], yq[keep])
-        if np.any(keep):
-            k = idx[keep]
-            sg, tt, Sk = seg[keep], t[keep], Sq[keep]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                p = surface.local_point(sg, tt, Sk)
-                p_t = surface.local_point(sg, tt, Sk, nu_t=1)
-                p_S = surface.local_point(sg, tt, Sk, nu_S=1)
-                z[k] = p[..., 1]
-                dy[k] = p_t[..., 1] / p_t[..., 0]
-                dS[k] = p_S[..., 1] - p_t[..., 1] * p_S[..., 0] / p_t[..., 0]
+    finite = np.isfinite(Sf) & np.isfinite(yf)
+    within = finite & (Sf >= lo) & (Sf <= hi)
+    _height_into(surface, Sf, yf, np.flatnonzero(within), out)
+    beyond = np.flatnonzero(finite & ~within)
+    if beyond.size:
+        try:
+            _height_into(surface, Sf, yf, beyond, out)
+        except DomainError:
+            out[:, beyond] = np.nan                 # the surface has no answer beyond S_range
     _HEIGHT_STATS["calls"] += 1
     _HEIGHT_STATS["points"] += Sf.size
     _HEIGHT_STATS["seconds"] += time.perf_counter() - t0
-    return z.reshape(shape), dS.reshape(shape), dy.reshape(shape)
+    return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape)
+
+
+def _height_into(surface, Sf, yf, idx, out):
+    """Fill out[:, idx] with (z, dz/dS, dz/dy) at (Sf[idx], yf[idx]) (see :func:`rail_height`)."""
+    if idx.size == 0:
+        return
+    Sq, yq = Sf[idx], yf[idx]
+    if _locate_takes_missing(surface):
+        seg, t = surface.locate(Sq, yq, missing="nan")
+        keep = seg >= 0
+    else:
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)          # all-NaN rows: no material
+            b = surface.segment_boundaries(Sq)
+            keep = (yq >= np.nanmin(b, axis=-1)) & (yq <= np.nanmax(b, axis=-1))
+        seg = np.full(idx.size, -1)
+        t = np.full(idx.size, np.nan)
+        if np.any(keep):
+            seg[keep], t[keep] = surface.locate(Sq[keep], yq[keep])
+    if not np.any(keep):
+        return
+    k = idx[keep]
+    sg, tt, Sk = seg[keep], t[keep], Sq[keep]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        p = surface.local_point(sg, tt, Sk)
+        p_t = surface.local_point(sg, tt, Sk, nu_t=1)
+        p_S = surface.local_point(sg, tt, Sk, nu_S=1)
+        out[0, k] = p[..., 1]
+        out[2, k] = p_t[..., 1] / p_t[..., 0]
+        out[1, k] = p_S[..., 1] - p_t[..., 1] * p_S[..., 0] / p_t[..., 0]
 
 
 # ====================================================================== results
@@ -343,12 +364,11 @@ class _Placement:
                 "yw": yw}
 
     def phi_bounds(self, p, g):
-        """Bounds on φ: |x| <= 0.5·ρ and the wheel point within the surface's S_range."""
+        """Bounds on φ from |x| <= 0.5·ρ (x ahead of the wheel centre), and φ where x = 0."""
         psi = self.yaw[p]
         cpsi, spsi = np.cos(psi), np.sin(psi)
         xmax = self.X_FRACTION * g["rho"]
-        x_lo = np.maximum(-xmax, self.S_range[0] - self.S[p])
-        x_hi = np.minimum(xmax, self.S_range[1] - self.S[p])
+        x_lo, x_hi = -xmax, xmax
         # X_x − S = ρ sin φ cos ψ − η sin ψ (roll leaves x alone)
         den = g["rho"] * cpsi
         lo = np.arcsin(np.clip((x_lo + g["eta"] * spsi) / den, -1.0, 1.0))
@@ -815,9 +835,19 @@ def first_touch(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, ne
 
     Examples
     --------
+    CONTACT's S1002 wheel on its artificial crossing nose rising 1:10 (its
+    test ``cross_locus``: first touch 2.1612 mm up, 45.76 mm ahead):
+
+    >>> import pathlib, warnings
     >>> import switchsurf as ss
-    >>> from switchsurf.contact.search import first_touch
-    >>> # ss.first_touch(surface, ss.read_wheel("MBench_S1002_v3.prw"), S=0.0)
+    >>> data = pathlib.Path(ss.__file__).parent / "data" / "contact"
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     surf = ss.SwitchSurface.from_slices(data / "cross_nose.slcs")
+    >>> wheel = ss.read_wheel(data / "MBench_S1002_v3.prw", nominal_radius=0.46, side="right")
+    >>> touch = ss.first_touch(surf, wheel, 0.0)
+    >>> print(f"{touch.dz * 1e3:.4f} mm, {touch.contacts[0].x_wheel * 1e3:.2f} mm ahead")
+    2.1612 mm, 45.76 mm ahead
     """
     if np.ndim(S) or np.ndim(y) or np.ndim(roll) or np.ndim(yaw):
         raise ContactError("first_touch places one wheel: S, y, roll and yaw must be scalars",
