@@ -426,7 +426,7 @@ def test_uk_interrupt_tread_first_touch_matches_contact():
     assert np.all(np.abs(scan.y + 0.02948) < 0.2e-3) and np.all(scan.n_contacts == 1)
 
 
-def test_uk_interrupt_gauge_face_first_touch_is_near_contact_brute_force():
+def test_uk_interrupt_gauge_face_first_touch_against_contact_brute_force():
     """CONTACT's two_patches (commit d431cdb): s = 160 mm, Y_WS = 3.52 mm on uk_interrupt_v2, brute force.
 
     two_patches.inp line 19: S = 160 mm, Y = 3.52 mm, FZ prescribed; line 8
@@ -434,18 +434,27 @@ def test_uk_interrupt_gauge_face_first_touch_is_near_contact_brute_force():
     two_patches.ref_out line 39, "0, NR, z_ws, Fz: −0.9535  0.000": first
     contact at z0 = −0.9535 mm, on the nose's gauge face (patch 2, DELTCP
     −0.764).
-    Here the first touch is on that face at 44.6°, 4.0 mm ahead, and lies
-    1.05 µm lower (dz 0.95245 mm); the derivative-free mesh search on the
-    same surface and wheel gives the same 0.95245 mm, so the difference is
-    in the geometry (on a 45° face 1 µm of lateral difference in either
-    profile is 1 µm of height), not the search: checked here to 1.5 µm.
+    Here the first touch is on that face at 44.6°, 4.0 mm ahead, on the
+    wheel's R13 flange root (y_w = 35.3 mm), and lies 1.05 µm lower (dz
+    0.95245 mm); the derivative-free mesh search on the same surface and
+    wheel gives the same 0.95245 mm. The difference is the wheel between its
+    profile points: the flange root is concave, so the chords between the
+    points (0.55 mm apart along it) sag below the spline by up to 3 µm, and a
+    wheel made of those chords gives 0.95358 mm, CONTACT's value to 0.1 µm.
+    The spline wheel is checked here to 1.5 µm, the chord wheel to 0.5 µm
+    (elsewhere — the tread, R ≈ 300 mm — the chords sag by 0.06 µm only, and
+    CONTACT's locus results above agree with the spline wheel).
     """
     surf = contact_surface("uk_interrupt_v2.slcs")
-    touch = first_touch(surf, s1002(), 0.160, -3.52e-3)
+    wheel = s1002()
+    touch = first_touch(surf, wheel, 0.160, -3.52e-3)
     assert abs(touch.dz - 0.9535e-3) < 1.5e-6
     c = touch.contacts[0]
     assert abs(c.angle + 0.7786) < 0.01 and abs(c.y - 0.0318) < 0.5e-3 and abs(c.x_wheel - 0.0040) < 0.5e-3
     assert touch.n_contacts == 2 and abs(touch.contacts[1].y + 0.0307) < 0.5e-3        # and the wing rail
+    s = np.linspace(0.0, wheel.length, 4001)
+    chords = WheelProfile(np.interp(s, wheel.s, wheel.y), np.interp(s, wheel.s, wheel.z), nominal_radius=0.46)
+    assert abs(first_touch(surf, chords, 0.160, -3.52e-3).dz - 0.9535e-3) < 0.5e-6
 
 
 def test_left_side_is_the_mirror_image():
