@@ -683,3 +683,40 @@ def test_bad_wheel_profiles():
         WheelProfile(np.linspace(-0.05, 0.05, 11), np.full(11, 0.5), nominal_radius=0.46)
     with pytest.raises(ContactError, match="WheelProfile"):
         first_touch(parts_surface(crown(0.3)), "S1002", 0.5)
+
+
+# ===================================================================== layering
+
+
+def test_contact_package_imports_only_its_allowed_layers():
+    """numpy, scipy and the standard library; switchsurf modules only through contact/_deps.py.
+
+    The surfaces are reached through their public methods, never imported;
+    plotting, widgets, the CLI and Jupyter are never imported at all.
+    """
+    import ast
+    import pathlib
+    import sys
+
+    import switchsurf.contact
+
+    folder = pathlib.Path(switchsurf.contact.__file__).parent
+    for path in sorted(folder.glob("*.py")):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                names = [("." * node.level) + (node.module or "")]
+            else:
+                continue
+            for name in names:
+                top = name.lstrip(".").split(".")[0]
+                if name.startswith(".."):
+                    assert path.name == "_deps.py", f"{path.name} imports {name}: only _deps.py reaches outside"
+                    assert not any(w in name for w in ("plotting", "widgets", "cli", "surface", "parts")), name
+                elif name.startswith("."):
+                    continue
+                else:
+                    assert top in ("numpy", "scipy", "__future__") or top in sys.stdlib_module_names, \
+                        f"{path.name} imports {name}"
