@@ -51,9 +51,11 @@ from first derivatives of h alone.
 The search
 ----------
 1. g and g′ on a grid of profile points, every ``ds`` (1.5 mm) of arc length,
-   over the part of the wheel above the rail's lateral extent; a point whose
-   circle has no rail at its bottom is tried ahead and behind (a nose that
-   begins ahead of the wheel), else left out.
+   over the part of the wheel above the rail's lateral extent, each locus
+   solved in at most three steps (enough to find the minima; g is then an
+   upper bound good to µm where it matters); a point whose circle has no
+   rail at its bottom is tried ahead and behind (a nose that begins ahead of
+   the wheel), else left out.
 2. Every sign change of g′ from − to + between neighbouring points brackets a
    local minimum, and so does a run end where g falls towards the end
    (profile end, or where the rail ends). The two tangents at the bracket ends
@@ -354,7 +356,6 @@ class _Placement:
         self.R0 = wheel.nominal_radius
         self.R = np.einsum("nij,njk->nik", Rx(roll), Rz(yaw))
         self.C = np.stack([S, y + pivot, np.full(S.shape, self.R0)], axis=-1)
-        self.S_range = tuple(float(v) for v in surface.S_range)
 
     def geometry(self, p, s):
         """Profile quantities (ρ, ρ′, η, η′) of pairs (position p, arc length s)."""
@@ -377,15 +378,15 @@ class _Placement:
         return lo, hi, zero
 
     def phi_at_x(self, p, g, x):
-        """φ of the circle point x ahead of the wheel centre (unclipped arcsin argument clipped to ±1)."""
+        """φ of the circle point x ahead of the wheel centre (the arcsin argument clipped to ±1)."""
         psi = self.yaw[p]
         return np.arcsin(np.clip((x + g["eta"] * np.sin(psi)) / (g["rho"] * np.cos(psi)), -1.0, 1.0))
 
-    def evaluate(self, p, g, phi, sub=None, full=False):
-        """G, ∂G/∂φ, ∂G/∂s, the analytic part of ∂²G/∂φ² and the rail slopes at (p, s, φ)."""
-        if sub is not None:
-            p = p[sub]
-            g = {k: v[sub] for k, v in g.items()}
+    def evaluate(self, p, g, phi, full=False):
+        """G, ∂G/∂φ (F), ∂G/∂s (Gs), the part of ∂²G/∂φ² without the rail's curvature (D), X and h.
+
+        With ``full=True`` also the surface tangents X_s and X_φ (for the normal).
+        """
         rho, drho, eta, deta = g["rho"], g["drho"], g["eta"], g["deta"]
         c, s = np.cos(phi), np.sin(phi)
         R = self.R[p]
