@@ -1,7 +1,8 @@
 """Speed of the first-touch search on the UK crossing, against brute force run alongside.
 
 Run ``python benchmarks/bench_contact.py`` (``--quick`` for fewer positions,
-``--accuracy`` to print the closed-form and CONTACT comparisons too).
+``--accuracy`` to print the closed-form and CONTACT comparisons and the
+transfer positions too).
 
 1. ``contact_scan`` (contact locus) of the S1002 wheel over
    ``uk_interrupt_v2.slcs`` (20 slices, 11 features, interruptions), at
@@ -159,15 +160,46 @@ def accuracy():
     print(f"   CONTACT mbench_locus (8 shifts, z_cnt0 printed to 0.1 um): max |diff| {np.abs(d).max() * 1e9:.0f} nm")
 
 
+def transfers():
+    """Where the first contact jumps from one rail to the other, by bisection on which rail touches first."""
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+    import test_contact as tc
+
+    wheel = tc.s1002()
+
+    def bisect(first_on_a, lo, hi, steps=40):
+        for _ in range(steps):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if first_on_a(mid) else (lo, mid)
+        return 0.5 * (lo + hi)
+
+    print("\ntransfers (bisection of first_touch on which rail touches first)")
+    uk = tc.contact_surface("uk_crossing.slcs", longitudinal="not-a-knot")
+    y_t = bisect(lambda y: ss.first_touch(uk, wheel, 0.239, y).contacts[0].y < -0.01, -0.965e-3, -0.970e-3)
+    t = ss.first_touch(uk, wheel, 0.239, y_t)
+    print(f"   UK crossing, s = 239 mm, moving right: wing rail -> nose at y = {y_t * 1e3:.6f} mm "
+          f"(CONTACT's Y_WS = {-y_t * 1e3:.6f} mm); contacts at y = "
+          + ", ".join(f"{c.y * 1e3:.2f}" for c in t.contacts) + " mm")
+    S_t = bisect(lambda S: ss.first_touch(uk, wheel, S, 0.0).contacts[0].y < -0.01, 0.240, 0.260)
+    print(f"   UK crossing, y = 0, rolling on: wing rail -> nose at S = {S_t * 1e3:.4f} mm")
+    track, sections = ss.demo.load()
+    demo = ss.SwitchSurface(track.right, sections)
+    S_d = bisect(lambda S: ss.first_touch(demo, wheel, S, 0.0).contacts[0].y < -0.005, 15.0, 17.0)
+    t = ss.first_touch(demo, wheel, S_d, 0.0)
+    print(f"   demo switch (thesis mode, track.right), y = 0: stock rail -> blade at S = {S_d:.6f} m; contacts at "
+          "y = " + ", ".join(f"{c.y * 1e3:.2f}" for c in t.contacts) + " mm")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--accuracy", action="store_true")
+    ap.add_argument("--accuracy", action="store_true", help="also the closed-form, CONTACT and transfer numbers")
     args = ap.parse_args()
     print(machine())
     speed(args.quick)
     if args.accuracy:
         accuracy()
+        transfers()
 
 
 if __name__ == "__main__":

@@ -388,7 +388,7 @@ def test_uk_crossing_first_touch_matches_contact():
     assert np.abs(scan.dz - ref).max() < 0.5e-6
     # the wing rail carries the wheel, 3.2 mm behind the axle at y = −38.5 mm (CONTACT: −3.21, 38.61 mm, patch 1)
     assert np.all(np.abs(scan.x - 0.239 + 0.00323) < 0.2e-3) and np.all(np.abs(scan.y + 0.0385) < 0.2e-3)
-    # and the nose is 40 µm … 23 µm away, 4.6 mm ahead at y = +28.2 mm (CONTACT's patch 2 at 4.62, −28.18 mm)
+    # and the nose is 41 … 23 µm away, 4.6 mm ahead at y = +28.2 mm (CONTACT's patch 2 at 4.62, −28.18 mm)
     assert np.all(scan.n_contacts == 2)
     nose = [t.contacts[1] for t in scan.touches]
     assert all(abs(c.x_wheel - 0.00462) < 0.2e-3 and abs(c.y - 0.0282) < 0.2e-3 for c in nose)
