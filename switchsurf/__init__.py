@@ -29,6 +29,7 @@ from .io.plain import read_txt
 from .io.profile_files import read_profile as read_contact_profile
 from .io.slcs import read_slcs, write_slcs, read_slices, write_slices, surface_from_slices
 from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv
+from .contact import WheelProfile, read_wheel, first_touch, contact_scan, ContactError
 from .course import demo  # ss.demo.load(): the bundled demo switch (no plotting is imported)
 
 # SwitchSurface.from_slices reads a slices file, which is io's business: the
@@ -50,6 +51,8 @@ __all__ = [
     "read_track", "write_track", "read_profiles", "write_profiles", "read_prr", "write_prr", "read_ban",
     "read_txt", "read_contact_profile", "read_slcs", "write_slcs", "read_slices", "write_slices",
     "surface_from_slices", "surface_mesh", "write_mesh", "write_obj", "write_vtk", "write_csv",
+    # wheel-rail contact
+    "WheelProfile", "read_wheel", "first_touch", "contact_scan", "ContactError",
     # the course's demo data
     "demo",
 ]
