@@ -151,7 +151,8 @@ def test_locate_inverts_local_point_and_agrees_with_height(wing):
         seg, tt = wing.locate(0.2, yz[:, 0])
         back = wing.local_point(seg, tt, 0.2)
         np.testing.assert_allclose(back, yz, rtol=0, atol=1e-12)   # same point (the first root in v)
-        np.testing.assert_allclose(back[:, 1], wing.height(0.2, yz[:, 0]), rtol=0, atol=0)
+        # height evaluates at the root's v itself; locate's t maps back to v with a rounding
+        np.testing.assert_allclose(back[:, 1], wing.height(0.2, yz[:, 0]), rtol=0, atol=1e-16)
 
 
 def test_locate_outside_raises_or_gives_nan(uk):

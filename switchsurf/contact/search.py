@@ -89,7 +89,6 @@ Limits
 
 from __future__ import annotations
 
-import inspect
 import math
 import time
 import warnings
@@ -123,35 +122,17 @@ def height_statistics(reset=False):
     return out
 
 
-_LOCATE_TAKES_MISSING = {}
-
-
-def _locate_takes_missing(surface):
-    kind = type(surface)
-    if kind not in _LOCATE_TAKES_MISSING:
-        try:
-            _LOCATE_TAKES_MISSING[kind] = "missing" in inspect.signature(surface.locate).parameters
-        except (TypeError, ValueError):
-            _LOCATE_TAKES_MISSING[kind] = False
-    return _LOCATE_TAKES_MISSING[kind]
-
-
 def rail_height(surface, S, y):
     """Height of the running surface and its gradient at track positions (S, y).
 
-    For the surface point found by ``surface.locate(S, y)`` → (segment, t),
-    with (y_t, z_t) = ∂(y, z)/∂t and (y_S, z_S) = ∂(y, z)/∂S at fixed t
-    (``local_point(..., nu_t=1)`` and ``nu_S=1``), the height z(S, y) has
-
-        ∂z/∂y = z_t / y_t,     ∂z/∂S = z_S − z_t · y_S / y_t
-
-    (differentiating z(t(S, y), S) with y(t, S) = y held fixed).
+    The surface's own ``height(S, y, gradient=True)``: for the surface point
+    with y(t, S) = y, ∂z/∂y = z_t / y_t and ∂z/∂S = z_S − z_t · y_S / y_t
+    (differentiating z(t(S, y), S) with y held fixed).
 
     Parameters
     ----------
-    surface : SwitchSurface or PartsSurface
-        Any surface with ``S_range``, ``locate``, ``local_point`` and
-        ``segment_boundaries``.
+    surface : RunningSurface
+        Thesis or parts mode.
     S, y : array_like
         Track position and lateral coordinate (m, track frame); broadcast.
 
@@ -159,20 +140,13 @@ def rail_height(surface, S, y):
     -------
     z, dz_dS, dz_dy : ndarray, broadcast shape of S and y
         Height (m) and its slopes; NaN where there is no material: y beyond
-        the rail's lateral extent, an absent part, or S where the surface
-        refuses to answer.
+        the rail's lateral extent, an absent part, or S outside the surface's
+        ``S_range`` (beyond its sweep, or beyond the sections with
+        ``ends="error"``).
 
     Notes
     -----
-    Parts mode's ``locate`` reports missing material itself
-    (``missing="nan"``). Thesis mode's raises beyond the lateral extent, so
-    the points outside ``segment_boundaries(S)`` are masked first and never
-    passed to it. Beyond ``S_range`` a surface answers as its ``ends`` say
-    (parts mode's swept ends are CONTACT's constant extrapolation); where it
-    refuses (``ends="error"``, beyond the track curve) the height is NaN.
-    This is the only place the contact search reads the surface's shape;
-    when the surfaces offer a native ``height(S, y, gradient=True)``, only
-    this body changes.
+    This is the only place the contact search reads the surface's shape.
     """
     t0 = time.perf_counter()
     S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
@@ -180,49 +154,13 @@ def rail_height(surface, S, y):
     Sf, yf = S.ravel(), y.ravel()
     out = np.full((3, Sf.size), np.nan)
     lo, hi = surface.S_range
-    finite = np.isfinite(Sf) & np.isfinite(yf)
-    within = finite & (Sf >= lo) & (Sf <= hi)
-    _height_into(surface, Sf, yf, np.flatnonzero(within), out)
-    beyond = np.flatnonzero(finite & ~within)
-    if beyond.size:
-        try:
-            _height_into(surface, Sf, yf, beyond, out)
-        except DomainError:
-            out[:, beyond] = np.nan                 # the surface has no answer beyond S_range
+    within = np.isfinite(Sf) & np.isfinite(yf) & (Sf >= lo) & (Sf <= hi)
+    if np.any(within):
+        out[:, within] = surface.height(Sf[within], yf[within], gradient=True)
     _HEIGHT_STATS["calls"] += 1
     _HEIGHT_STATS["points"] += Sf.size
     _HEIGHT_STATS["seconds"] += time.perf_counter() - t0
     return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape)
-
-
-def _height_into(surface, Sf, yf, idx, out):
-    """Fill out[:, idx] with (z, dz/dS, dz/dy) at (Sf[idx], yf[idx]) (see :func:`rail_height`)."""
-    if idx.size == 0:
-        return
-    Sq, yq = Sf[idx], yf[idx]
-    if _locate_takes_missing(surface):
-        seg, t = surface.locate(Sq, yq, missing="nan")
-        keep = seg >= 0
-    else:
-        with np.errstate(invalid="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)          # all-NaN rows: no material
-            b = surface.segment_boundaries(Sq)
-            keep = (yq >= np.nanmin(b, axis=-1)) & (yq <= np.nanmax(b, axis=-1))
-        seg = np.full(idx.size, -1)
-        t = np.full(idx.size, np.nan)
-        if np.any(keep):
-            seg[keep], t[keep] = surface.locate(Sq[keep], yq[keep])
-    if not np.any(keep):
-        return
-    k = idx[keep]
-    sg, tt, Sk = seg[keep], t[keep], Sq[keep]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        p = surface.local_point(sg, tt, Sk)
-        p_t = surface.local_point(sg, tt, Sk, nu_t=1)
-        p_S = surface.local_point(sg, tt, Sk, nu_S=1)
-        out[0, k] = p[..., 1]
-        out[2, k] = p_t[..., 1] / p_t[..., 0]
-        out[1, k] = p_S[..., 1] - p_t[..., 1] * p_S[..., 0] / p_t[..., 0]
 
 
 # ====================================================================== results

@@ -613,32 +613,46 @@ class RunningSurface:
         return (f"y = {y:.6g} m is beyond the surface at S = {S:.6g} m, which spans y = "
                 f"{np.nanmin(b):.6g} .. {np.nanmax(b):.6g} m: no part of the surface covers it there")
 
-    def height(self, S, y):
-        """Height z of the running surface at lateral position y, track frame (m).
+    def height(self, S, y, *, gradient=False):
+        """Height z of the running surface at lateral position y, track frame (m), and its gradient.
 
         Finds the segment (part) and t with y(t, S) = y (:meth:`locate`) and
         returns z(t, S): the material that is there, the highest where two
         segments overlap in y (parts mode: CONTACT's rule, the first root from
         the track-centre side), NaN where there is none — beyond the rail, or
-        where a segment is absent (before the blade's toe).
+        where a segment is absent (before the blade's toe). The gradient of
+        z(S, y) follows from the local derivatives at that point:
+
+            ∂z/∂y = z_t / y_t,     ∂z/∂S = z_S − (∂z/∂y)·y_S.
 
         Parameters
         ----------
         S, y : array_like
             Broadcast together (m).
+        gradient : bool
+            Also return ∂z/∂S and ∂z/∂y (what a contact search needs).
 
         Returns
         -------
-        ndarray, shape (...)
+        z : ndarray, shape (...)
             Broadcast shape of S and y; NaN where no part covers y.
+        dz_dS, dz_dy : ndarray, shape (...)
+            With ``gradient=True``: the slopes along and across the track
+            (dimensionless); NaN where z is.
         """
         shape, Sf, yf = self._broadcast_Sy(S, y)
-        seg, t = self._locate(Sf, yf)
-        out = np.full(Sf.size, np.nan)
+        z, z_S, z_y = self._height(Sf, yf, gradient)
+        if gradient:
+            return z.reshape(shape), z_S.reshape(shape), z_y.reshape(shape)
+        return z.reshape(shape)
+
+    def _height(self, S, y, gradient):
+        """(z, ∂z/∂S, ∂z/∂y) at flat, checked (S, y); the slopes only with ``gradient``."""
+        seg, t = self._locate(S, y)
         ok = seg >= 0
-        if np.any(ok):
-            out[ok] = self._local(seg[ok], t[ok], Sf[ok], 0, 0)[:, 0, 0, 1]
-        return out.reshape(shape)
+        nd = 1 if gradient else 0
+        D = self._local(seg[ok], t[ok], S[ok], nd, nd) if np.any(ok) else np.zeros((0, nd + 1, nd + 1, 2))
+        return _height_from_jet(ok, D, gradient)
 
     # ------------------------------------------------------------- grids
     def grid(self, n_t=21, n_S=201, S=None, segments=None):
@@ -675,3 +689,16 @@ class RunningSurface:
         return SurfaceGrid(t=t, S=S, points=g["r"].reshape(shape + (3,)),
                            normals=self._unit_normal(seg, g["r_t"], g["r_S"]).reshape(shape + (3,)),
                            local=g["D"][:, 0, 0].reshape(shape + (2,)))
+
+
+def _height_from_jet(ok, D, gradient):
+    """z and its gradient from local derivatives D (n_ok, ≥ 2, ≥ 2, 2) in any lateral parameter."""
+    z = np.full(ok.size, np.nan)
+    z[ok] = D[:, 0, 0, 1]
+    if not gradient:
+        return z, None, None
+    z_S, z_y = np.full(ok.size, np.nan), np.full(ok.size, np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z_y[ok] = D[:, 1, 0, 1] / D[:, 1, 0, 0]
+        z_S[ok] = D[:, 0, 1, 1] - z_y[ok] * D[:, 0, 1, 0]
+    return z, z_S, z_y

@@ -32,17 +32,30 @@ class HeightIndex:
     ----------
     lo, hi : ndarray, shape (K, N − 1)
         Bounds of y over each patch (m); ±inf where undefined.
-    table : ndarray of int, shape (K, n_bins, n_candidates)
-        Segments j whose bounds meet each bin, sorted in v, −1 padded.
+    start : ndarray of int, shape (K, n_bins + 1)
+        For piece i and bin b, the candidates are ``segments[start[i, b]:start[i, b + 1]]``
+        (compressed rows; the segments of a bin sorted in v).
+    segments : ndarray of int
+        The candidate segments j, bin after bin, piece after piece.
     y0, width : float
         First bin's lower edge and the bin width (m).
+    windows : ndarray, shape (K, N − 1, 4, 4)
+        For piece i and segment j, the y power coefficients (highest first, in
+        σ) of the four columns j … j + 3 that make the segment, side by side
+        in memory (one gather per candidate).
     """
 
     lo: np.ndarray
     hi: np.ndarray
-    table: np.ndarray
+    start: np.ndarray
+    segments: np.ndarray
     y0: float
     width: float
+    windows: np.ndarray
+
+    @property
+    def n_bins(self):
+        return self.start.shape[1] - 1
 
 
 def patch_bounds(patch):
@@ -70,34 +83,32 @@ def patch_bounds(patch):
 def height_index(patch, width=1e-3):
     """The :class:`HeightIndex` of a patch: its bounds and the segments meeting each y bin."""
     lo, hi = patch_bounds(patch)
+    K = lo.shape[0]
+    nj = patch.n_points - 1
+    Ay = patch.A[..., 0]                                       # (K, M, 4)
+    windows = np.ascontiguousarray(np.stack([Ay[:, r:r + nj] for r in range(4)], axis=2))   # (K, nj, 4, 4)
     fin = np.isfinite(lo)
     if not np.any(fin):
-        return HeightIndex(lo, hi, np.full((lo.shape[0], 1, 1), -1), 0.0, width)
+        return HeightIndex(lo, hi, np.zeros((K, 2), dtype=np.intp), np.zeros(0, dtype=np.intp), 0.0, width,
+                           windows)
     y0 = float(np.min(lo[fin]))
     nb = int(np.floor((np.max(hi[fin]) - y0) / width)) + 1
-    b0 = np.where(fin, np.floor((lo - y0) / width), 0).astype(int)
-    b1 = np.where(fin, np.floor((hi - y0) / width), -1).astype(int)
-    count = np.zeros((lo.shape[0], nb + 1), dtype=int)
-    ii, jj = np.nonzero(fin)
-    np.add.at(count, (ii, b0[ii, jj]), 1)
-    np.add.at(count, (ii, b1[ii, jj] + 1), -1)
-    per_bin = np.cumsum(count, axis=1)[:, :nb]
-    K = max(int(per_bin.max()), 1)
-    table = np.full((lo.shape[0], nb, K), -1)
-    for i in range(lo.shape[0]):
-        js = np.flatnonzero(fin[i])
-        span = b1[i, js] - b0[i, js] + 1
-        rep_j = np.repeat(js, span)
-        rep_b = np.repeat(b0[i, js], span) + (np.arange(span.sum()) - np.repeat(np.cumsum(span) - span, span))
-        order = np.lexsort((rep_j, rep_b))
-        rep_j, rep_b = rep_j[order], rep_b[order]
-        start = np.searchsorted(rep_b, np.arange(nb))
-        slot = np.arange(rep_b.size) - start[rep_b]
-        table[i, rep_b, slot] = rep_j
-    return HeightIndex(lo, hi, table, y0, width)
+    ii, jj = np.nonzero(fin)                                   # ordered by piece, then v
+    b0 = np.floor((lo[ii, jj] - y0) / width).astype(np.intp)
+    span = np.floor((hi[ii, jj] - y0) / width).astype(np.intp) - b0 + 1
+    rep = np.repeat(np.arange(ii.size), span)
+    bins = b0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
+    key = ii[rep] * nb + bins                                  # (piece, bin) of every entry
+    order = np.argsort(key, kind="stable")                     # stable: v stays increasing within a bin
+    counts = np.bincount(key, minlength=K * nb).reshape(K, nb)
+    start = np.zeros((K, nb + 1), dtype=np.intp)
+    flat = np.concatenate([[0], np.cumsum(counts.ravel())])
+    start[:, :nb] = flat[:-1].reshape(K, nb)
+    start[:, nb] = flat[1:].reshape(K, nb)[:, -1]
+    return HeightIndex(lo, hi, start, jj[rep][order].astype(np.intp), y0, width, windows)
 
 
-def solve_v(patch, index, S, y, *, chunk=2048):
+def solve_v(patch, index, S, y, *, chunk=16384, jet=False):
     """v of the surface point at lateral position y: the first root of y(S, v) = y in increasing v.
 
     Parameters
@@ -108,56 +119,61 @@ def solve_v(patch, index, S, y, *, chunk=2048):
     S, y : ndarray, shape (Q,)
         Track positions (within the patch's knots) and lateral coordinates (m).
     chunk : int
-        Queries handled at a time (memory ~ chunk × candidates × 160 bytes).
+        Queries handled at a time (memory ~ chunk × candidates × 200 bytes).
+    jet : bool
+        Also return the local point and its first derivatives there.
 
     Returns
     -------
-    ndarray, shape (Q,)
+    v : ndarray, shape (Q,)
         v (real); NaN where no present part covers y.
+    J : ndarray, shape (Q, 2, 2, 2), with ``jet=True``
+        J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b at (v, S); NaN where v is.
     """
     i, sig = patch.locate_S(S)
-    out = _solve(patch, index, i, sig, y, chunk)
+    v, J = _solve(patch, index, i, sig, y, chunk, jet)
     # at a knot the piece to the left may hold parts the one to the right lacks (where a part ends)
-    again = np.isnan(out) & (sig == 0) & (i > 0)
+    again = np.isnan(v) & (sig == 0) & (i > 0)
     if np.any(again):
         left = i[again] - 1
-        out[again] = _solve(patch, index, left, patch.knots[left + 1] - patch.knots[left], y[again], chunk)
-    return out
+        v[again], J[again] = _solve(patch, index, left, patch.knots[left + 1] - patch.knots[left], y[again],
+                                    chunk, jet)
+    return (v, J) if jet else v
 
 
-def _solve(patch, index, i_all, sig_all, y, chunk):
-    """:func:`solve_v` on the pieces ``i_all`` at local positions ``sig_all``."""
-    out = np.full(y.size, np.nan)
-    lo_b, hi_b, table, y0, width = index.lo, index.hi, index.table, index.y0, index.width
-    nb = table.shape[1]
+def _solve(patch, index, i_all, sig_all, y, chunk, jet):
+    """:func:`solve_v` on the pieces ``i_all`` at local positions ``sig_all``: (v, J or an empty array)."""
+    v_out = np.full(y.size, np.nan)
+    J_out = np.full((y.size, 2, 2, 2) if jet else (y.size, 0, 0, 0), np.nan)
+    lo_b, hi_b, start, segments = index.lo, index.hi, index.start, index.segments
+    nb = index.n_bins
     sub = np.linspace(0.0, 1.0, 5)
     Wsub = uniform_weights(sub)                         # (5, 4)
     for c0 in range(0, y.size, chunk):
         sl = slice(c0, c0 + chunk)
         i, sig, yq = i_all[sl], sig_all[sl], y[sl]
         with np.errstate(invalid="ignore"):
-            bq = np.floor((yq - y0) / width)
+            bq = np.floor((yq - index.y0) / index.width)
         inrange = (bq >= 0) & (bq < nb)
-        bq = np.where(inrange, bq, 0).astype(int)
-        cj = table[i, bq]                                 # (q, K) candidate segments, -1 = none
-        jc = np.maximum(cj, 0)
-        cand = (cj >= 0) & inrange[:, None] & (lo_b[i[:, None], jc] <= yq[:, None]) \
-            & (hi_b[i[:, None], jc] >= yq[:, None])
-        qq, kk = np.nonzero(cand)
+        bq = np.where(inrange, bq, 0).astype(np.intp)
+        first, last = start[i, bq], start[i, bq + 1]
+        n = np.where(inrange, last - first, 0)
+        qq = np.repeat(np.arange(i.size), n)            # one row per candidate, by query then v
+        jj = segments[np.repeat(first, n) + (np.arange(qq.size) - np.repeat(np.cumsum(n) - n, n))]
+        iq = i[qq]
+        keep = (lo_b[iq, jj] <= yq[qq]) & (hi_b[iq, jj] >= yq[qq])
+        qq, jj, iq = qq[keep], jj[keep], iq[keep]
         if qq.size == 0:
             continue
-        jj = cj[qq, kk]
-        cols = jj[:, None] + np.arange(4)
-        a = patch.A[i[qq, None], cols, :, 0]              # (nc, 4 cols, 4 powers)
-        s = sig[qq, None]
-        cwin = ((a[..., 0] * s + a[..., 1]) * s + a[..., 2]) * s + a[..., 3]   # (nc, 4)
+        spow = np.stack([sig * sig * sig, sig * sig, sig, np.ones_like(sig)], axis=1)     # (q, 4)
+        win = np.take(index.windows.reshape(-1, 4, 4), iq * index.windows.shape[1] + jj, axis=0)
+        cwin = np.einsum("ncp,np->nc", win, spow[qq])     # (nc, 4) the columns at S
         f = cwin @ Wsub.T - yq[qq, None]                  # (nc, 5) values at sub-points
         f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
         sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
         has = np.any(sgn, axis=1)
         first_sub = np.argmax(sgn, axis=1)
-        # candidates come sorted by query, then by v (the table is), so the
-        # first candidate with a sign change is each query's first root
+        # candidates come sorted by query, then by v, so the first with a sign change is the first root
         sel = np.flatnonzero(has)
         qs = qq[sel]
         sel = sel[np.r_[True, qs[1:] != qs[:-1]]] if sel.size else sel
@@ -167,23 +183,60 @@ def _solve(patch, index, i_all, sig_all, y, chunk):
         poly = cwin[sel] @ UNIFORM                       # (r, 4) power coefficients in u
         poly[:, 0] -= yq[q]
         u = _first_root(poly, sub[b], sub[b + 1], f[sel, b])
-        out[c0 + q] = j + u
-    return out
+        v_out[c0 + q] = j + u
+        if jet:
+            A = patch.A[iq[sel, None], j[:, None] + np.arange(4)]   # (r, 4 cols, 4 powers, 2)
+            ss = sig[q, None, None]
+            c0_ = ((A[:, :, 0] * ss + A[:, :, 1]) * ss + A[:, :, 2]) * ss + A[:, :, 3]
+            c1_ = (3 * A[:, :, 0] * ss + 2 * A[:, :, 1]) * ss + A[:, :, 2]
+            w0, w1 = uniform_weights(u), uniform_weights(u, 1)
+            J = np.empty((q.size, 2, 2, 2))
+            J[:, 0, 0] = np.einsum("ra,rac->rc", w0, c0_)
+            J[:, 1, 0] = np.einsum("ra,rac->rc", w1, c0_)
+            J[:, 0, 1] = np.einsum("ra,rac->rc", w0, c1_)
+            J[:, 1, 1] = np.einsum("ra,rac->rc", w1, c1_)
+            J_out[c0 + q] = J
+    return v_out, J_out
 
 
 def _first_root(poly, lo, hi, flo):
-    """Root in [lo, hi] of the cubics ``poly`` (r, 4; powers u^0..u^3) by safeguarded Newton–bisection."""
-    fhi = ((poly[:, 3] * hi + poly[:, 2]) * hi + poly[:, 1]) * hi + poly[:, 0]
+    """Root in [lo, hi] of the cubics ``poly`` (r, 4; powers u^0..u^3), each with a sign change there.
+
+    Newton's method from the regula falsi point, a few steps for all roots
+    at once; the roots that then have not converged to 1e-12 in u (or left
+    their bracket) are found by safeguarded Newton–bisection.
+    """
+    c3, c2, c1, c0 = poly[:, 3], poly[:, 2], poly[:, 1], poly[:, 0]
+    fhi = ((c3 * hi + c2) * hi + c1) * hi + c0
     with np.errstate(divide="ignore", invalid="ignore"):
         u = lo - flo * (hi - lo) / (fhi - flo)          # regula falsi start
+        u = np.where(np.isfinite(u) & (u >= lo) & (u <= hi), u, 0.5 * (lo + hi))
+        step = np.zeros_like(u)
+        for _ in range(4):
+            fu = ((c3 * u + c2) * u + c1) * u + c0
+            step = fu / ((3 * c3 * u + 2 * c2) * u + c1)
+            u = u - step
+    slow = ~(np.abs(step) < 1e-12) | ~((u >= lo) & (u <= hi))
+    if np.any(slow):
+        u[slow] = _bracketed_root(poly[slow], np.asarray(lo, float)[slow], np.asarray(hi, float)[slow],
+                                  np.asarray(flo, float)[slow])
+    return u
+
+
+def _bracketed_root(poly, lo, hi, flo):
+    """Safeguarded Newton–bisection for the cubics ``poly`` on their brackets [lo, hi]."""
+    c3, c2, c1, c0 = poly[:, 3], poly[:, 2], poly[:, 1], poly[:, 0]
+    fhi = ((c3 * hi + c2) * hi + c1) * hi + c0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = lo - flo * (hi - lo) / (fhi - flo)
     u = np.where(np.isfinite(u) & (u >= lo) & (u <= hi), u, 0.5 * (lo + hi))
-    for _ in range(40):
-        fu = ((poly[:, 3] * u + poly[:, 2]) * u + poly[:, 1]) * u + poly[:, 0]
+    for _ in range(60):
+        fu = ((c3 * u + c2) * u + c1) * u + c0
         left = np.sign(fu) == np.sign(flo)
         lo = np.where(left, u, lo)
         flo = np.where(left, fu, flo)
         hi = np.where(left, hi, u)
-        du = (3 * poly[:, 3] * u + 2 * poly[:, 2]) * u + poly[:, 1]
+        du = (3 * c3 * u + 2 * c2) * u + c1
         with np.errstate(divide="ignore", invalid="ignore"):
             un = u - fu / du
         bad = ~((un > lo) & (un < hi)) | ~np.isfinite(un)

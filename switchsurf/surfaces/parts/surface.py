@@ -73,7 +73,7 @@ import numpy as np
 
 from ...errors import DomainError, SurfaceError
 from ...track import TrackCurve
-from ..base import ENDS, RunningSurface
+from ..base import ENDS, RunningSurface, _height_from_jet
 from . import build, roots
 from .build import LONGITUDINAL_KINDS
 from .slices import SliceSet
@@ -251,6 +251,12 @@ class PartsSurface(RunningSurface):
     @functools.cached_property
     def _height_index(self):
         return roots.height_index(self.patch)
+
+    def _height(self, S, y, gradient):
+        # the root finder returns the local point and its derivatives at the root: one pass
+        v, J = roots.solve_v(self.patch, self._height_index, S, y, jet=True)
+        ok = np.isfinite(v)
+        return _height_from_jet(ok, J[ok], gradient)
 
     def _locate(self, S, y):
         v = roots.solve_v(self.patch, self._height_index, S, y)
