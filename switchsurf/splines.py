@@ -50,6 +50,8 @@ from .errors import SwitchSurfError
 
 __all__ = [
     "SPLINE_KINDS",
+    "horner_derivs",
+    "ppoly_jets",
     "LINEAR_KINDS",
     "MIN_NODES",
     "make_spline",
@@ -237,3 +239,48 @@ def make_spline(x, y, kind="cubic", *, lam=None, end_slopes=None, error=SwitchSu
         c = np.stack([p.c for p in cols], axis=-1).reshape(cols[0].c.shape + y.shape[1:])
         return interpolate.PPoly(c, cols[0].x)
     return _bspline_to_ppoly(interpolate.make_smoothing_spline(x, y, lam=lam))
+
+
+# ------------------------------------------------------------------ evaluation
+def horner_derivs(c, dx, nu):
+    """Values and derivatives of local polynomials by repeated Horner.
+
+    Parameters
+    ----------
+    c : ndarray, shape (P, ...)
+        Coefficients in descending powers of ``dx`` (scipy PPoly layout).
+    dx : ndarray, shape (...)
+        Offsets from the pieces' left ends.
+    nu : int
+        Highest derivative wanted.
+
+    Returns
+    -------
+    ndarray, shape (nu + 1, ...)
+        Derivative r at index r.
+    """
+    d = np.zeros((nu + 1,) + np.broadcast_shapes(c.shape[1:], np.shape(dx)))
+    for p in range(c.shape[0]):
+        for r in range(nu, 0, -1):
+            d[r] = d[r] * dx + d[r - 1]
+        d[0] = d[0] * dx + c[p]
+    for r in range(2, nu + 1):
+        d[r] *= math.factorial(r)
+    return d
+
+
+def ppoly_jets(pp, x, nu):
+    """Values and derivatives 0..nu of a PPoly with any trailing value shape.
+
+    Uses scipy's interval convention (x in [x_i, x_{i+1}) uses piece i, the
+    end pieces extend outwards).
+
+    Returns
+    -------
+    ndarray, shape (x.size, nu + 1) + pp.c.shape[2:]
+    """
+    x = np.asarray(x, dtype=float).ravel()
+    i = np.clip(np.searchsorted(pp.x, x, side="right") - 1, 0, pp.x.size - 2)
+    c = np.moveaxis(pp.c[:, i], 1, -1)            # (P, ..., Q)
+    d = horner_derivs(c, x - pp.x[i], nu)        # (nu+1, ..., Q)
+    return np.moveaxis(d, -1, 0)

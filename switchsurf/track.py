@@ -221,6 +221,26 @@ class TrackCurve:
             raise DomainError(f"derivative order nu = {nu!r} is not available", fix="use nu = 0, 1 or 2")
         return self._pp_d[nu](self._check_S(S))
 
+    def jets(self, S, nd):
+        """Position and Euler angles with their S-derivatives 0..nd, in one pass.
+
+        Parameters
+        ----------
+        S : array_like, shape (Q,)
+            Arc length (m), within :attr:`S_range`.
+        nd : {0, 1, 2}
+
+        Returns
+        -------
+        ndarray, shape (Q, nd + 1, 6)
+            [:, k, :3] the k-th derivative of R (m, 1, 1/m) and [:, k, 3:] of
+            (φ, θ, ψ) (rad per m^k), as :meth:`position` and :meth:`angles`.
+        """
+        if nd not in (0, 1, 2):
+            raise DomainError(f"derivative order nd = {nd!r} is not available", fix="use 0, 1 or 2")
+        S = self._check_S(np.asarray(S, dtype=float).ravel())
+        return np.stack([self._pp_d[k](S) for k in range(nd + 1)], axis=1)   # scipy's compiled evaluation
+
     def position(self, S, nu=0):
         """Position R(S) on the curve, or its ``nu``-th S-derivative.
 

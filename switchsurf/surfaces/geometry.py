@@ -38,8 +38,9 @@ def track_jets(curve, S, nd):
     omega : list of ndarray, shape (Q, 3)
         ω and, for nd >= 2, ω′.
     """
-    R = [curve.position(S, k) for k in range(nd + 1)]
-    ang = [curve.angles(S, k) for k in range(nd + 1)]
+    J = curve.jets(S, nd)                            # one interval search for every order
+    R = [J[:, k, :3] for k in range(nd + 1)]
+    ang = [J[:, k, 3:] for k in range(nd + 1)]
     phi, theta, psi = ang[0][:, 0], ang[0][:, 1], ang[0][:, 2]
     A = rotation_matrix(phi, theta, psi)
     omega = []

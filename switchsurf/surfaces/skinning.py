@@ -35,44 +35,18 @@ import math
 
 import numpy as np
 
+from ..splines import horner_derivs, ppoly_jets
+
 __all__ = [
     "SectionStack",
     "TensorPatch",
     "cardinal_local",
     "hermite_local",
-    "ppoly_eval",
     "hermite_slopes",
 ]
 
 
 # ------------------------------------------------------------------ helpers
-def _horner_derivs(c, dx, nu):
-    """Values and derivatives of local polynomials by repeated Horner.
-
-    Parameters
-    ----------
-    c : ndarray, shape (P, ...)
-        Coefficients in descending powers of ``dx`` (scipy PPoly layout).
-    dx : ndarray, shape (...)
-        Offsets from the pieces' left ends.
-    nu : int
-        Highest derivative wanted.
-
-    Returns
-    -------
-    ndarray, shape (nu + 1, ...)
-        Derivative r at index r.
-    """
-    d = np.zeros((nu + 1,) + np.broadcast_shapes(c.shape[1:], np.shape(dx)))
-    for p in range(c.shape[0]):
-        for r in range(nu, 0, -1):
-            d[r] = d[r] * dx + d[r - 1]
-        d[0] = d[0] * dx + c[p]
-    for r in range(2, nu + 1):
-        d[r] *= math.factorial(r)
-    return d
-
-
 def _power_basis(u, order, nd):
     """Derivatives of the descending power basis [u^(P-1), ..., u, 1].
 
@@ -92,23 +66,6 @@ def _power_basis(u, order, nd):
             if e >= a:
                 out[:, a, p] = (math.factorial(e) // math.factorial(e - a)) * powers[e - a]
     return out
-
-
-def ppoly_eval(pp, x, nu):
-    """Values and derivatives 0..nu of a PPoly with any trailing value shape.
-
-    Uses scipy's interval convention (x in [x_i, x_{i+1}) uses piece i, the
-    end pieces extend outwards).
-
-    Returns
-    -------
-    ndarray, shape (x.size, nu + 1) + pp.c.shape[2:]
-    """
-    x = np.asarray(x, dtype=float).ravel()
-    i = np.clip(np.searchsorted(pp.x, x, side="right") - 1, 0, pp.x.size - 2)
-    c = np.moveaxis(pp.c[:, i], 1, -1)            # (P, ..., Q)
-    d = _horner_derivs(c, x - pp.x[i], nu)        # (nu+1, ..., Q)
-    return np.moveaxis(d, -1, 0)
 
 
 # ------------------------------------------------------------ section stack
@@ -167,7 +124,7 @@ class SectionStack:
             idx[k] = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
         idx += self.offsets[:, None]
         c = np.moveaxis(self.coef[idx], -1, 0)                 # (P, n, Q)
-        return _horner_derivs(c, y - self.left[idx], nu)
+        return horner_derivs(c, y - self.left[idx], nu)
 
     # --------------------------------------------------------- arc length
     _GL = np.polynomial.legendre.leggauss(16)
@@ -309,7 +266,7 @@ class TensorPatch:
                 idx[k] = np.clip(np.searchsorted(x, ym[k], side="right") - 1, 0, x.size - 2)
             idx += stack.offsets[:, None]
             c = np.moveaxis(stack.coef[idx], -1, 0)             # (P, n, U)
-            d = _horner_derivs(c, y0 - stack.left[idx], P - 1)   # (P, n, U), derivative r
+            d = horner_derivs(c, y0 - stack.left[idx], P - 1)   # (P, n, U), derivative r
             # coefficient of (t - T_i)^r : z^(r)/r! * width^r; stored descending
             Zc = np.empty((P, stack.n, T0.size))
             for r in range(P):
@@ -355,9 +312,9 @@ class TensorPatch:
         du = t - self._t_left[pos]
         dv = S - self.S_knots[iS]
         # Horner in S (over r) for every t-power, then in t (over p)
-        CS = _horner_derivs(C.transpose(1, 0, 2), dv, nS)         # (nS+1, P, Q)
-        Z = _horner_derivs(CS.transpose(1, 0, 2), du, nt)         # (nt+1, nS+1, Q)
-        Y = _horner_derivs(self.ycoef[:, :, iS * self.m + seg].transpose(1, 0, 2), dv, nS)  # (nS+1, 2, Q)
+        CS = horner_derivs(C.transpose(1, 0, 2), dv, nS)         # (nS+1, P, Q)
+        Z = horner_derivs(CS.transpose(1, 0, 2), du, nt)         # (nt+1, nS+1, Q)
+        Y = horner_derivs(self.ycoef[:, :, iS * self.m + seg].transpose(1, 0, 2), dv, nS)  # (nS+1, 2, Q)
         out = np.empty((nt + 1, nS + 1, 2, t.size))
         out[:, :, 1] = Z
         out[0, :, 0] = Y[:, 0] + t * Y[:, 1]
@@ -377,7 +334,7 @@ def cardinal_local(stack, cardinal, seg, t, S, nt, nS):
     ndarray, shape (Q, nt + 1, nS + 1, 2)
     """
     C = stack.nodes(seg, t, nt)                    # (nt+1, n, Q, 2)
-    L = ppoly_eval(cardinal, S, nS)                # (Q, nS+1, n)
+    L = ppoly_jets(cardinal, S, nS)                # (Q, nS+1, n)
     return np.einsum("qbk,akqc->qabc", L, C)
 
 
