@@ -15,6 +15,15 @@ from ..segments import segment_name
 CURVE_COLOURS = {"center": "0.35", "left": "tab:blue", "right": "tab:red"}
 
 
+def _axes(ax, **figure):
+    """(figure, axes): those of ``ax``, or a new figure with one axes (``figure``: plt.subplots keywords)."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        return plt.subplots(**figure)
+    return ax.figure, ax
+
+
 class SliceView:
     """One slice of a parts-mode surface seen as a thesis-mode section, for the plots.
 
@@ -159,17 +168,13 @@ def plot_sections(sections, ax=None, *, offset=0.0, nodes=False, samples=400):
     A section whose segmentation fails is drawn in grey, with the error's
     words in the legend.
     """
-    import matplotlib.pyplot as plt
 
     from ..errors import SegmentationError
 
     if hasattr(sections, "breakpoints"):
         sections = [sections]
     sections = list(sections)
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 5), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 5), layout="constrained")
     named = set()
     for k, sec in enumerate(sections):
         shift = k * offset
@@ -352,12 +357,8 @@ def plot_creases(surface, ax=None, *, S=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 3.4), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 3.4), layout="constrained")
     S, ang = surface.join_creases(S)
     for j in range(ang.shape[0]):
         ax.plot(S, 1000 * ang[j], color=SEGMENT_COLOURS[(j + 1) % len(SEGMENT_COLOURS)],
@@ -396,12 +397,8 @@ def plot_blend(surface, y, ax=None, *, n_S=600, S=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 3.8), layout="constrained")
     S = np.linspace(*surface.S_range, n_S) if S is None else np.asarray(S, dtype=float)
     for k, yv in enumerate(y):
         ax.plot(S, 1000 * surface.height(S, np.full_like(S, yv)), label=f"y = {1000 * yv:g} mm")
@@ -467,10 +464,7 @@ def plot_slices(slices, ax=None, *, features=True, cmap="viridis"):
     import matplotlib.pyplot as plt
     from matplotlib.colors import Normalize
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 4.2), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 4.2), layout="constrained")
     S = 1000 * np.asarray(slices.S)
     norm = Normalize(S[0], S[-1] if S[-1] > S[0] else S[0] + 1)
     colours = plt.get_cmap(cmap)
@@ -507,14 +501,10 @@ def plot_parts_present(slices, ax=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
     from matplotlib.colors import ListedColormap
     from matplotlib.ticker import MaxNLocator
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(8, 3), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(8, 3), layout="constrained")
     present = slices.present
     ax.imshow(present.T, aspect="auto", origin="lower", cmap=ListedColormap(["0.93", "0.15"]), vmin=0, vmax=1,
               extent=[-0.5, slices.n_slices - 0.5, -0.5, slices.n_parts - 0.5], interpolation="nearest")
@@ -545,12 +535,8 @@ def plot_slice_deviation(surface, ax=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(8, 2.8), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(8, 2.8), layout="constrained")
     dev = 1e6 * np.array([surface.slice_deviation(k) for k in range(surface.slices.n_slices)])
     from matplotlib.ticker import MaxNLocator
 
@@ -584,12 +570,8 @@ def plot_height_map(surface, S, y, ax=None, *, cmap="terrain"):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 3.8), layout="constrained")
     S, y = np.asarray(S, dtype=float), np.asarray(y, dtype=float)
     H = 1000 * surface.height(S[:, None], y[None, :])
     im = ax.pcolormesh(1000 * S, 1000 * y, H.T, shading="auto", cmap=cmap)
@@ -627,10 +609,7 @@ def plot_cross_sections(surface, S, ax=None, *, samples=60, cmap="plasma"):
     import matplotlib.pyplot as plt
     from matplotlib.colors import Normalize
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(7, 3.4), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(7, 3.4), layout="constrained")
     S = np.atleast_1d(np.asarray(S, dtype=float))
     norm = Normalize(1000 * S.min(), 1000 * S.max() if S.max() > S.min() else 1000 * S.min() + 1)
     colours = plt.get_cmap(cmap)
@@ -671,12 +650,8 @@ def plot_longitudinal(surfaces, v, S, ax=None, *, labels=None, coordinate=1):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
 
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(9, 3.2), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(9, 3.2), layout="constrained")
     surfaces = list(surfaces)
     labels = [s.longitudinal for s in surfaces] if labels is None else list(labels)
     S = np.asarray(S, dtype=float)
