@@ -18,6 +18,13 @@ transfer positions too).
    with a faster native height: it needs the points per position printed,
    and runs at 1 / (t_rest + points · t_height).
 
+4. ``height(S, y, gradient=True)`` per point in both modes — parts mode on
+   ``uk_interrupt_v2.slcs``, thesis mode on the complete demo switch —
+   against scipy's ``NdBSpline`` value + both first derivatives of a cubic
+   tensor spline of the same size, at 1e5 random points where there is rail.
+   Goals: parts mode <= 4× the baseline, thesis mode ``evaluate`` (point,
+   tangents, normal) >= 2× faster than it (``bench_surface.py``).
+
 Timings are the best of interleaved repetitions (``_timing``), so a busy
 machine slows the search and its baseline alike.
 """
@@ -190,6 +197,41 @@ def transfers():
           "y = " + ", ".join(f"{c.y * 1e3:.2f}" for c in t.contacts) + " mm")
 
 
+def _ndbspline_like(n_S, n_v, n, rng):
+    """A cubic tensor NdBSpline of n_S × n_v coefficients and n query points, value and gradient."""
+    from scipy.interpolate import NdBSpline
+
+    tS = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_S - 2), [1.0] * 3])
+    tv = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_v - 2), [1.0] * 3])
+    spl = NdBSpline((tS, tv), rng.standard_normal((n_S, n_v)), 3)
+    xi = rng.uniform(0, 1, (n, 2))
+    return lambda: (spl(xi), spl(xi, nu=(1, 0)), spl(xi, nu=(0, 1)))
+
+
+def heights(quick):
+    """Height with its gradient per point in both modes, against NdBSpline value + gradient."""
+    rng = np.random.default_rng(0)
+    n = 20_000 if quick else 100_000
+    repeat = 3 if quick else 5
+    parts, _ = load()
+    track, sections = ss.demo.load()
+    incoming, outgoing = ss.demo.load_end_profiles()
+    thesis = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
+    print("\n4. height(S, y, gradient=True), points where there is rail:")
+    for name, surf, n_S, n_v in (("parts mode, uk_interrupt_v2", parts, parts.n_sections, parts.n_points),
+                                 ("thesis mode, complete demo switch", thesis, thesis.n_sections, 600)):
+        S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], 4 * n)
+        b = surf.segment_boundaries(S)
+        y = rng.uniform(np.nanmin(b, axis=1), np.nanmax(b, axis=1))
+        keep = np.isfinite(surf.height(S, y))
+        S, y = S[keep][:n], y[keep][:n]
+        t_h, t_b = best_interleaved([lambda: surf.height(S, y, gradient=True),
+                                     _ndbspline_like(n_S, n_v, S.size, rng)], repeat)
+        goal = "goal <= 4" if surf is parts else "(evaluate's goal >= 2x faster: bench_surface.py)"
+        print(f"   {name}: {t_h / S.size * 1e6:.2f} us/point; NdBSpline value+gradient "
+              f"{t_b / S.size * 1e6:.2f} us/point; ratio {t_h / t_b:.2f} {goal}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
@@ -197,6 +239,7 @@ def main():
     args = ap.parse_args()
     print(machine())
     speed(args.quick)
+    heights(args.quick)
     if args.accuracy:
         accuracy()
         transfers()

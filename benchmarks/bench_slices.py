@@ -8,14 +8,18 @@ baseline, so a busy machine slows both sides.
    (``PartsSurface``). Goal: well under 1 s together. Baseline: ``np.loadtxt``
    of the same 20 profile files.
 2. 1e5 ``height(S, y)`` evaluations at random points over the crossing.
-   Goal: under 1 s. Baseline: scipy's ``NdBSpline`` evaluating a cubic tensor
-   spline of the same size (slices × resampled points) at the same number of
-   points — a pure evaluation, no root finding.
+   Goal: at most 4× the baseline, scipy's ``NdBSpline`` evaluating a cubic
+   tensor spline of the same size (slices × resampled points) at the same
+   number of points — a pure evaluation, no root finding.
+3. Reading and building the full UK crossing (``uk_crossing.slcs``, 148
+   slices spaced from 1.1 mm to 23.7 m). Goal: at most 0.5 s; and the cost
+   should grow like the data, compared with the 20-slice set.
 """
 
 from __future__ import annotations
 
 import argparse
+import warnings
 import pathlib
 
 import numpy as np
@@ -59,7 +63,8 @@ def main():
     n = 100_000
     S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], n)   # over the slices
     y = rng.uniform(-0.105, 0.040, n)
-    tS = np.concatenate([[surf.S_range[0]] * 3, np.linspace(*surf.S_range, sl.n_slices), [surf.S_range[1]] * 3])
+    lo, hi = surf.S_sections[0], surf.S_sections[-1]
+    tS = np.concatenate([[lo] * 3, np.linspace(lo, hi, sl.n_slices), [hi] * 3])
     tv = np.concatenate([[0.0] * 3, np.arange(surf.n_points, dtype=float), [surf.n_points - 1.0] * 3])
     coef = rng.standard_normal((tS.size - 4, tv.size - 4, 2))
     nd = NdBSpline((tS, tv), coef, 3)
@@ -70,7 +75,17 @@ def main():
     print(f"\n2. 1e5 heights: {t_h * 1000:.0f} ms ({np.isfinite(h).mean() * 100:.0f} % of the points on the "
           f"surface); goal under 1000 ms -> {'met' if t_h < 1.0 else 'NOT met'}")
     print(f"   baseline NdBSpline, 1e5 evaluations of a {sl.n_slices} x {surf.n_points} cubic tensor spline: "
-          f"{t_nd * 1000:.0f} ms; ratio height / NdBSpline = {t_h / t_nd:.1f}")
+          f"{t_nd * 1000:.0f} ms; ratio height / NdBSpline = {t_h / t_nd:.1f} (goal <= 4)")
+
+    full = DATA / "uk_crossing.slcs"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ss.SwitchSurfWarning)       # its extreme spacing is reported
+        t_full, t_small = best_interleaved([lambda: PartsSurface(ss.read_slices(full, profile_scale=1000.0)),
+                                            read_build], repeat)
+    n_full = ss.read_slcs(full).n_slices
+    print(f"\n3. read + build the full UK crossing ({n_full} slices): {t_full * 1000:.0f} ms "
+          f"(goal <= 500 ms -> {'met' if t_full <= 0.5 else 'NOT met'}); {t_full / t_small:.1f}x the "
+          f"{sl.n_slices}-slice set for {n_full / sl.n_slices:.1f}x the slices")
 
 
 if __name__ == "__main__":

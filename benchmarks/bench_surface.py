@@ -10,7 +10,7 @@ each the best of several repetitions, so a busy machine slows both sides.
 2. Fast path against scipy's ``NdBSpline`` evaluating value and both first
    derivatives of a cubic tensor-product spline of the same size (as many t
    intervals as the surface's union grid, as many S intervals as sections,
-   3-vector values), on the same random points. Goal >= 1.0.
+   3-vector values), on the same random points. Goal >= 2.0.
 3. The same for grid evaluation (``SwitchSurface.grid``, which evaluates the
    track frame once per S) against ``NdBSpline`` on the grid's points.
 4. Building the demo surface from its (already segmented) sections. Goal
@@ -107,7 +107,7 @@ def run(quick=False):
         ("fast point+tangents+normal", per["fast"], "literal thesis procedure, points only",
          per["literal"], per["literal"] / per["fast"], ">= 300"),
         ("fast point+tangents+normal", per["fast"], "NdBSpline value + 2 first derivatives",
-         per["ndb"], per["ndb"] / per["fast"], ">= 1.0"),
+         per["ndb"], per["ndb"] / per["fast"], ">= 2.0"),
         ("grid points+normals", per["grid"], "NdBSpline value + 2 first derivatives",
          per["ndb_grid"], per["ndb_grid"] / per["grid"], ">= 1.0"),
     ]
@@ -123,7 +123,7 @@ def run(quick=False):
         print(f"| {name:28s} | {1e6 * a:9.3f} | {base:38s} | {1e6 * b:9.3f} | {ratio:8.1f} | {goal:6s} |")
     print()
     print(f"build of the demo surface (sections segmented): {1e3 * t_build:.1f} ms (goal well under 100 ms); "
-          f"first segmentation of the 8 sections (profile module): {1e3 * t_segmentation:.1f} ms")
+          f"first segmentation of the {len(sections)} sections (profile module): {1e3 * t_segmentation:.1f} ms")
     print(f"fast path: {1 / per['fast']:.3g} points/s (point + tangents + normal)")
     return rows, t_build
 

@@ -108,7 +108,7 @@ def height_index(patch, width=1e-3):
     return HeightIndex(lo, hi, start, jj[rep][order].astype(np.intp), y0, width, windows)
 
 
-def solve_v(patch, index, S, y, *, chunk=16384, jet=False):
+def solve_v(patch, index, S, y, *, chunk=4096, jet=0):
     """v of the surface point at lateral position y: the first root of y(S, v) = y in increasing v.
 
     Parameters
@@ -120,15 +120,16 @@ def solve_v(patch, index, S, y, *, chunk=16384, jet=False):
         Track positions (within the patch's knots) and lateral coordinates (m).
     chunk : int
         Queries handled at a time (memory ~ chunk × candidates × 200 bytes).
-    jet : bool
-        Also return the local point and its first derivatives there.
+    jet : {0, 1, 2}
+        Also return the local point there (1), and its first derivatives (2).
 
     Returns
     -------
     v : ndarray, shape (Q,)
         v (real); NaN where no present part covers y.
-    J : ndarray, shape (Q, 2, 2, 2), with ``jet=True``
-        J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b at (v, S); NaN where v is.
+    J : ndarray, shape (Q, 2, 2, 2), with ``jet``
+        J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b at (v, S); NaN where v is (and
+        the derivatives with ``jet=1``).
     """
     i, sig = patch.locate_S(S)
     v, J = _solve(patch, index, i, sig, y, chunk, jet)
@@ -166,35 +167,58 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
         if qq.size == 0:
             continue
         spow = np.stack([sig * sig * sig, sig * sig, sig, np.ones_like(sig)], axis=1)     # (q, 4)
-        win = np.take(index.windows.reshape(-1, 4, 4), iq * index.windows.shape[1] + jj, axis=0)
-        cwin = np.einsum("ncp,np->nc", win, spow[qq])     # (nc, 4) the columns at S
-        f = cwin @ Wsub.T - yq[qq, None]                  # (nc, 5) values at sub-points
-        f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
-        sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
-        has = np.any(sgn, axis=1)
-        first_sub = np.argmax(sgn, axis=1)
-        # candidates come sorted by query, then by v, so the first with a sign change is the first root
-        sel = np.flatnonzero(has)
-        qs = qq[sel]
-        sel = sel[np.r_[True, qs[1:] != qs[:-1]]] if sel.size else sel
+        flat = index.windows.reshape(-1, 4, 4)
+        # Candidates come sorted by query, then by v. Look at each query's first candidate, then at
+        # the next one of the queries still without a root, and so on: most roots are found at once.
+        heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
+        rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
+        by_rank = np.argsort(rank, kind="stable")
+        bounds = np.searchsorted(rank[by_rank], np.arange(3))
+        open_ = np.ones(i.size, dtype=bool)
+        hits, hit_cwin, hit_sub, hit_f = [], [], [], []
+        for r in range(3):                                    # the first two one by one, then all the rest
+            cand = by_rank[bounds[r]:] if r == 2 else by_rank[bounds[r]:bounds[r + 1]]
+            cand = np.sort(cand[open_[qq[cand]]]) if r == 2 else cand[open_[qq[cand]]]
+            if cand.size == 0:
+                break
+            cwin = np.einsum("ncp,np->nc", np.take(flat, iq[cand] * index.windows.shape[1] + jj[cand], axis=0),
+                             spow[qq[cand]])                  # (nc, 4) the columns at S
+            f = cwin @ Wsub.T - yq[qq[cand], None]            # (nc, 5) values at sub-points
+            f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
+            sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
+            has = np.flatnonzero(sgn.any(axis=1))
+            if r == 2 and has.size:                           # in query-then-v order: each query's first
+                has = has[np.r_[True, qq[cand[has]][1:] != qq[cand[has]][:-1]]]
+            open_[qq[cand[has]]] = False
+            first_sub = np.argmax(sgn[has], axis=1)
+            hits.append(cand[has])
+            hit_cwin.append(cwin[has])
+            hit_sub.append(first_sub)
+            hit_f.append(f[has, first_sub])
+        if not hits:
+            continue
+        sel = np.concatenate(hits)
         if sel.size == 0:
             continue
-        q, j, b = qq[sel], jj[sel], first_sub[sel]
-        poly = cwin[sel] @ UNIFORM                       # (r, 4) power coefficients in u
+        cwin, first_sub, f_lo = np.concatenate(hit_cwin), np.concatenate(hit_sub), np.concatenate(hit_f)
+        q, j, b = qq[sel], jj[sel], first_sub
+        poly = cwin @ UNIFORM                            # (r, 4) power coefficients in u
         poly[:, 0] -= yq[q]
-        u = _first_root(poly, sub[b], sub[b + 1], f[sel, b])
+        u = _first_root(poly, sub[b], sub[b + 1], f_lo)
         v_out[c0 + q] = j + u
         if jet:
             A = patch.A[iq[sel, None], j[:, None] + np.arange(4)]   # (r, 4 cols, 4 powers, 2)
             ss = sig[q, None, None]
             c0_ = ((A[:, :, 0] * ss + A[:, :, 1]) * ss + A[:, :, 2]) * ss + A[:, :, 3]
-            c1_ = (3 * A[:, :, 0] * ss + 2 * A[:, :, 1]) * ss + A[:, :, 2]
-            w0, w1 = uniform_weights(u), uniform_weights(u, 1)
-            J = np.empty((q.size, 2, 2, 2))
+            w0 = uniform_weights(u)
+            J = np.full((q.size, 2, 2, 2), np.nan)
             J[:, 0, 0] = np.einsum("ra,rac->rc", w0, c0_)
-            J[:, 1, 0] = np.einsum("ra,rac->rc", w1, c0_)
-            J[:, 0, 1] = np.einsum("ra,rac->rc", w0, c1_)
-            J[:, 1, 1] = np.einsum("ra,rac->rc", w1, c1_)
+            if jet > 1:
+                c1_ = (3 * A[:, :, 0] * ss + 2 * A[:, :, 1]) * ss + A[:, :, 2]
+                w1 = uniform_weights(u, 1)
+                J[:, 1, 0] = np.einsum("ra,rac->rc", w1, c0_)
+                J[:, 0, 1] = np.einsum("ra,rac->rc", w0, c1_)
+                J[:, 1, 1] = np.einsum("ra,rac->rc", w1, c1_)
             J_out[c0 + q] = J
     return v_out, J_out
 

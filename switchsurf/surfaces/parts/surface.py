@@ -254,7 +254,7 @@ class PartsSurface(RunningSurface):
 
     def _height(self, S, y, gradient):
         # the root finder returns the local point and its derivatives at the root: one pass
-        v, J = roots.solve_v(self.patch, self._height_index, S, y, jet=True)
+        v, J = roots.solve_v(self.patch, self._height_index, S, y, jet=2 if gradient else 1)
         ok = np.isfinite(v)
         return _height_from_jet(ok, J[ok], gradient)
 
