@@ -26,7 +26,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import SwitchSurfError
+from .progress import as_progress
 from .segments import segment_name
+from .surfaces.base import SurfaceGrid
 
 __all__ = ["Mesh", "surface_mesh", "write_obj", "write_vtk", "write_csv", "write_mesh", "MESH_FORMATS"]
 
@@ -70,7 +72,11 @@ class Mesh:
         return self.faces.shape[0]
 
 
-def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
+#: Blocks of track positions per segment that :func:`surface_mesh` evaluates one at a time (and reports).
+MESH_BLOCKS = 10
+
+
+def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None, *, progress=None):
     """Sample a surface on a grid per segment and mesh it.
 
     Parameters
@@ -84,6 +90,10 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
         Explicit, increasing track positions (m).
     segments : sequence of int, optional
         Segments to include (default all).
+    progress : callable, optional
+        Called as ``progress(done, total, "meshing")`` as the samples are
+        evaluated, segment by segment in :data:`MESH_BLOCKS` blocks of S
+        (:mod:`switchsurf.progress`). Default: silent.
 
     Returns
     -------
@@ -95,9 +105,9 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
     if int(n_t) < 2 or (S is None and int(n_S) < 2):
         raise SwitchSurfError(f"a mesh needs at least 2 samples each way, got n_t = {n_t}, n_S = {n_S}",
                               fix="choose n_t >= 2 and n_S >= 2")
-    g = surface.grid(n_t=n_t, n_S=n_S, S=S, segments=segments)
-    m, ns, nt = g.points.shape[:3]
     segs = np.arange(surface.n_segments) if segments is None else np.asarray(segments, dtype=np.intp)
+    g = _grid(surface, n_t, n_S, S, segs, as_progress(progress))
+    m, ns, nt = g.points.shape[:3]
     idx = np.arange(m * ns * nt).reshape(m, ns, nt)
     # quad (S_i, t_j) -> (S_i, t_j+1) -> (S_i+1, t_j+1) -> (S_i+1, t_j); flip where the
     # orientation of the segment makes that clockwise seen from the normal side
@@ -130,6 +140,25 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None):
         faces, face_segment = (np.cumsum(ok) - 1)[faces[keep]], face_segment[keep]
         vertex = {k: v[ok] for k, v in vertex.items()}
     return Mesh(faces=faces, face_segment=face_segment, **vertex)
+
+
+def _grid(surface, n_t, n_S, S, segs, report):
+    """``surface.grid`` evaluated a segment and a block of S at a time (each sample is independent of the
+    others, so the result is the same), reporting each block."""
+    S = np.linspace(*surface.S_range, int(n_S)) if S is None else np.asarray(S, dtype=float).ravel()
+    blocks = np.array_split(np.arange(S.size), min(MESH_BLOCKS, S.size))
+    total = segs.size * len(blocks)
+    t = np.linspace(0.0, 1.0, int(n_t))
+    points = np.empty((segs.size, S.size, t.size, 3))
+    normals = np.empty_like(points)
+    local = np.empty((segs.size, S.size, t.size, 2))
+    report(0, total, "meshing")
+    for i, j in enumerate(segs):
+        for b, rows in enumerate(blocks):
+            part = surface.grid(n_t=n_t, S=S[rows], segments=[j])
+            points[i, rows], normals[i, rows], local[i, rows] = part.points[0], part.normals[0], part.local[0]
+            report(i * len(blocks) + b + 1, total, "meshing")
+    return SurfaceGrid(t=t, S=S, points=points, normals=normals, local=local)
 
 
 def _fmt(a):

@@ -98,6 +98,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import DomainError, SwitchSurfError
+from ..progress import as_progress
 from ..rotation import Rx, Rz
 from .wheel import WheelProfile
 
@@ -858,7 +859,13 @@ def first_touch(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, ne
     return _search(surface, wheel, *args)[0]
 
 
-def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, near=0.0005, chunk=256):
+#: Positions per chunk when a progress is reported: small enough for the bar to move, as fast as larger
+#: chunks on the demo switch (32 to 256 positions take the same time per position; 8 take twice as long).
+PROGRESS_CHUNK = 32
+
+
+def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, near=0.0005, chunk=256,
+                 progress=None):
     """First touch at many positions, vectorised: :func:`first_touch` for each.
 
     Parameters
@@ -869,6 +876,11 @@ def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, n
         Positions (m), broadcast together to shape (n,) (flattened).
     chunk : int
         Positions searched together (memory ~ chunk × 100 profile points).
+    progress : callable, optional
+        Called as ``progress(done, total, "first touch")`` before the first
+        chunk and after each (:mod:`switchsurf.progress`; e.g.
+        ``switchsurf.progress.stderr_bar()``); with a progress the chunks
+        hold at most :data:`PROGRESS_CHUNK` positions. Default: silent.
 
     Returns
     -------
@@ -881,14 +893,20 @@ def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, n
     -----
     Positions are independent: a transfer from one rail to another (stock
     rail to blade, wing rail to nose) shows as a jump of ``y`` between
-    neighbouring positions, with ``n_contacts == 2`` around it.
+    neighbouring positions, with ``n_contacts == 2`` around it. Each
+    position's result is the same whatever the chunks (bit for bit).
     """
     S, y, roll, yaw, pivot, near, given = _prepare(surface, wheel, S, y, roll, yaw, pivot_y, near)
+    report = as_progress(progress)
     touches = []
     step = max(int(chunk), 1)
+    if progress is not None:
+        step = min(step, PROGRESS_CHUNK)
+    report(0, S.size, "first touch")
     for c0 in range(0, S.size, step):
         sl = slice(c0, c0 + step)
         touches += _search(surface, wheel, S[sl], y[sl], roll[sl], yaw[sl], pivot[sl], near, given)
+        report(len(touches), S.size, "first touch")
 
     def first(attr):
         return np.array([getattr(t.contacts[0], attr) for t in touches], dtype=float)

@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import DataFormatError, ProfileError, SurfaceError, SwitchSurfWarning
+from ..progress import as_progress
 from ..surfaces.parts import PartsSurface, SliceSet
 from ._text import _COMMENT, _fmt, _leading_numbers, _read_lines, _to_float
 from .clean import clean_profile
@@ -307,7 +308,7 @@ def write_slcs(path, slices, *, comment="slices written by switchsurf"):
         fh.write("\n".join(out))
 
 
-def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, False)):
+def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, False), progress=None):
     """Read a CONTACT slices file and its profiles into a :class:`SliceSet`.
 
     Parameters
@@ -324,6 +325,11 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
         The first (last) slice is a plain rail swept beyond it (the incoming
         or outgoing rail of a switch); a slices file cannot say so itself
         (:attr:`SliceSet.plain_ends`).
+    progress : callable, optional
+        Called as ``progress(done, n_slices, "reading slices")`` as the
+        profiles are read and cleaned, where the time goes (the full UK
+        crossing, 148 slices: about 0.3 s); see :mod:`switchsurf.progress`.
+        Default: silent.
 
     Returns
     -------
@@ -348,7 +354,9 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
         raise ProfileError(f"side = {side!r} must be 'right' or 'left'")
     path = os.fspath(path)
     sf = read_slcs(path)
+    report = as_progress(progress)
     profiles, files, repairs, guessed = [], [], [], []
+    report(0, sf.n_slices, "reading slices")
     for k in range(sf.n_slices):
         ppath = sf.profile_path(k)
         if not os.path.isfile(ppath):
@@ -371,6 +379,7 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
         sy = -1.0 if side == "right" else 1.0
         profiles.append(np.stack([sy * yc / 1000.0, -zc / 1000.0], axis=1))
         files.append(ppath)
+        report(k + 1, sf.n_slices, "reading slices")
     if guessed:
         repairs.insert(0, f"{len(guessed)} plain-text profile(s) without unit had every coordinate within ±1 "
                           f"and were read as metres ({guessed[0]}"
@@ -441,13 +450,15 @@ def surface_from_slices(path_or_set, curve=None, side="right", longitudinal=None
         exactly, whatever the spacing.
     **options
         ``ds``, ``approximate``, ``ends``, ``ratio_limit``, ``profile_scale``
-        (for a file) — see :class:`PartsSurface` and :func:`read_slices`.
+        and ``progress`` (for a file) — see :class:`PartsSurface` and
+        :func:`read_slices`.
     """
     profile_scale = options.pop("profile_scale", None)
+    progress = options.pop("progress", None)
     if isinstance(path_or_set, SliceSet):
         sl = path_or_set
     elif isinstance(path_or_set, (str, os.PathLike)):
-        sl = read_slices(path_or_set, side=side, profile_scale=profile_scale)
+        sl = read_slices(path_or_set, side=side, profile_scale=profile_scale, progress=progress)
     else:
         raise SurfaceError(f"expected a slices file path or a SliceSet, got {type(path_or_set).__name__}")
     return PartsSurface(sl, curve, longitudinal=longitudinal, **options)
