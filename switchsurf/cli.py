@@ -1,6 +1,8 @@
-"""Command line: ``switchsurf demo``, ``switchsurf build`` and ``switchsurf build-slices``.
+"""Command line: ``switchsurf demo``, ``build``, ``build-slices`` and ``contact``.
 
-Run ``switchsurf --help`` (or ``python -m switchsurf --help``).
+Run ``switchsurf --help`` (or ``python -m switchsurf --help``). Long work
+draws a progress bar on stderr once it has taken more than half a second
+(:func:`switchsurf.progress.stderr_bar`); quick jobs print only their result.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import sys
 import time
 
 from .errors import SwitchSurfError
+from .progress import stderr_bar
 
 
 def _demo(args):
@@ -22,21 +25,18 @@ def _demo(args):
 
 
 # --------------------------------------------------------------- build
-class _Steps:
-    """Step messages on stderr, once a job has taken more than a moment (0.5 s): a quick
-    job prints nothing but its result."""
+def _write(args, mesh):
+    """Write the mesh, with a step on the bar: the writers take most of a large mesh's time."""
+    from .export import write_mesh
 
-    def __init__(self, prefix, delay=0.5):
-        self.prefix, self.delay, self.start = prefix, delay, time.perf_counter()
-
-    def __call__(self, message):
-        if time.perf_counter() - self.start > self.delay:
-            print(f"{self.prefix}: {message} ...", file=sys.stderr, flush=True)
+    args.progress(0, 1, f"writing {args.out}")
+    write_mesh(args.out, mesh)
+    args.progress(1, 1, f"writing {args.out}")
 
 
 def _build(args):
     """``switchsurf build TRACK PROFILES --curve right --out FILE``: surface to a mesh file."""
-    from .export import MESH_FORMATS, surface_mesh, write_mesh
+    from .export import MESH_FORMATS, surface_mesh
     from .io.profiles import read_profiles
     from .io.track import read_track
     from .surfaces.thesis import SwitchSurface
@@ -45,23 +45,18 @@ def _build(args):
         raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
                               fix="name the output file .obj, .vtk or .csv")
     start = time.perf_counter()
-    progress = _Steps("switchsurf build")
-    progress(f"reading track {args.track}")
     track = read_track(args.track)
-    progress(f"reading profiles {args.profiles}")
     sections = read_profiles(args.profiles, spline=args.profile_spline)
     declared = {s.curve for s in sections if s.curve is not None}
     name = args.curve or (declared.pop() if len(declared) == 1 else "right")
     for k, sec in enumerate(sections):
-        progress(f"segmenting section {k + 1}/{len(sections)} (S = {sec.S:.3f} m)")
+        args.progress(k, len(sections), "segmenting sections")
         sec.breakpoints
-    progress(f"building the surface on the {name} curve from {len(sections)} sections")
+    args.progress(len(sections), len(sections), "segmenting sections")
     surface = SwitchSurface(track[name], sections, longitudinal=args.longitudinal,
                             parameterisation=args.parameterisation, ends=args.ends)
-    progress(f"evaluating a {args.n_S} x {args.n_t} mesh per segment")
-    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
-    progress(f"writing {args.out}")
-    write_mesh(args.out, mesh)
+    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S, progress=args.progress)
+    _write(args, mesh)
     angle, join, S = surface.max_crease()
     print(f"wrote {args.out}: {mesh.n_vertices} vertices, {mesh.n_faces} quads, {surface.n_segments} segments, "
           f"S = {surface.S_range[0]:.3f}..{surface.S_range[1]:.3f} m, largest join crease "
@@ -95,7 +90,7 @@ def _add_build(sub):
 
 def _build_slices(args):
     """``switchsurf build-slices FILE.slcs --out FILE [--track TRACK --curve right]``: parts mode to a mesh."""
-    from .export import MESH_FORMATS, surface_mesh, write_mesh
+    from .export import MESH_FORMATS, surface_mesh
     from .io.slcs import surface_from_slices
 
     if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
@@ -113,9 +108,9 @@ def _build_slices(args):
         curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
     longitudinal = None if args.longitudinal == "auto" else args.longitudinal
     surface = surface_from_slices(args.slices, curve=curve, side=args.side, longitudinal=longitudinal,
-                          ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale)
-    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S)
-    write_mesh(args.out, mesh)
+                                  ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale, progress=args.progress)
+    mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S, progress=args.progress)
+    _write(args, mesh)
     angle = surface.max_crease()[0]
     full = surface.n_segments * args.n_S * args.n_t
     absent = f", {full - mesh.n_vertices} samples of absent parts left out" if mesh.n_vertices < full else ""
@@ -151,6 +146,204 @@ def _add_build_slices(sub):
     b.set_defaults(func=_build_slices)
 
 
+# --------------------------------------------------------------- contact
+def positions(text, option):
+    """Positions (m) from ``a:b:n`` (n values from a to b), ``a,b,...`` or one number ``a``.
+
+    Raises
+    ------
+    SwitchSurfError
+        Anything else, naming the option.
+    """
+    import numpy as np
+
+    fix = f"write {option} as a:b:n (n positions from a to b, in m), a list a,b,c or one number"
+    try:
+        parts = text.split(":")
+        if len(parts) not in (1, 3):
+            raise ValueError
+        if len(parts) == 3:
+            a, b, n = float(parts[0]), float(parts[1]), int(parts[2])
+        else:
+            values = np.array([float(v) for v in text.split(",")])
+    except ValueError:
+        raise SwitchSurfError(f"{option} {text!r} is not a range of positions", fix=fix) from None
+    if len(parts) == 3:
+        if n < 1 or (n == 1 and a != b):
+            raise SwitchSurfError(f"{option} {text}: n = {n} positions cannot run from {a:g} to {b:g}",
+                                  fix="give n >= 2, or a single number")
+        values = np.linspace(a, b, n)
+    if not np.all(np.isfinite(values)):
+        raise SwitchSurfError(f"{option} {text!r} holds a value that is not finite", fix=fix)
+    return values
+
+
+def _end_profile(path, which, spline):
+    from .io.profiles import read_profiles
+
+    found = read_profiles(path, spline=spline)
+    if len(found) != 1:
+        raise SwitchSurfError(f"the {which} profile file holds {len(found)} sections; it must hold one", file=path,
+                              fix=f"give --{which} a file with the single plain-rail section "
+                                  f"{'before the first' if which == 'incoming' else 'after the last'} section")
+    return found[0]
+
+
+def _contact_surface(args):
+    """(surface, description) of the contact command's SOURCE: a .slcs file, or a native track and profiles."""
+    from .splines import SPLINE_KINDS
+    from .surfaces.parts import LONGITUDINAL_KINDS
+
+    if len(args.source) not in (1, 2):
+        raise SwitchSurfError(f"{len(args.source)} SOURCE files given", fix="give a .slcs file, or TRACK PROFILES")
+    if len(args.source) == 1:
+        slices = args.source[0]
+        if pathlib.Path(slices).suffix.lower() != ".slcs":
+            raise SwitchSurfError(f"one SOURCE file, {slices!r}, is not a slices file (.slcs)",
+                                  fix="give a CONTACT .slcs file, or a native track file and its profile file")
+        if args.incoming or args.outgoing:
+            raise SwitchSurfError("--incoming/--outgoing add plain rails to the thesis-mode switch; a slices "
+                                  "file holds its own end slices", fix="drop them, or give TRACK PROFILES")
+        if args.curve and not args.track:
+            raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
+                                  fix="give --track TRACK, or drop --curve to use the straight reference line")
+        kinds = ("auto",) + LONGITUDINAL_KINDS
+        longitudinal = args.longitudinal or "auto"
+        if longitudinal not in kinds:
+            raise SwitchSurfError(f"--longitudinal {longitudinal} is not a scheme of parts mode",
+                                  fix="use one of " + ", ".join(kinds))
+        from .io.slcs import surface_from_slices
+
+        curve, where = None, "a straight reference line"
+        if args.track:
+            from .io.track import read_track
+
+            name = args.curve or args.side
+            curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
+        surface = surface_from_slices(slices, curve=curve, side=args.side,
+                                      longitudinal=None if longitudinal == "auto" else longitudinal,
+                                      profile_scale=args.profile_scale, progress=args.progress)
+        return surface, f"{pathlib.Path(slices).name} ({surface.slices.n_slices} slices on {where})"
+    from .io.profiles import read_profiles
+    from .io.track import read_track
+    from .surfaces.thesis import SwitchSurface
+
+    if args.track:
+        raise SwitchSurfError("--track places a slices file; with TRACK PROFILES the track is the first SOURCE",
+                              fix="drop --track")
+    longitudinal = args.longitudinal or "cubic"
+    if longitudinal not in SPLINE_KINDS:
+        raise SwitchSurfError(f"--longitudinal {longitudinal} is not a spline kind",
+                              fix="use one of " + ", ".join(SPLINE_KINDS))
+    track_file, profile_file = args.source
+    track = read_track(track_file)
+    sections = read_profiles(profile_file)
+    declared = {s.curve for s in sections if s.curve is not None}
+    name = args.curve or (declared.pop() if len(declared) == 1 else "right")
+    ends = {which: _end_profile(path, which, "cubic") if path else None
+            for which, path in (("incoming", args.incoming), ("outgoing", args.outgoing))}
+    surface = SwitchSurface(track[name], sections, longitudinal=longitudinal, **ends)
+    complete = " with " + " and ".join(k for k, v in ends.items() if v is not None) if any(ends.values()) else ""
+    return surface, (f"{pathlib.Path(profile_file).name} ({len(sections)} sections on the {name} curve of "
+                     f"{pathlib.Path(track_file).name}{complete})")
+
+
+def _contact(args):
+    """``switchsurf contact SOURCE --wheel FILE --S a:b:n --y a:b:n --out scan.csv``: first touch on a grid."""
+    import numpy as np
+
+    from .contact import contact_scan, read_wheel
+    from .io.scan import write_scan_csv
+
+    if pathlib.Path(args.out).suffix.lower() != ".csv":
+        raise SwitchSurfError(f"the scan is written as CSV, not {pathlib.Path(args.out).suffix or 'no extension'}",
+                              file=args.out, fix="name the output file .csv")
+    S_values, y_values = positions(args.S, "--S"), positions(args.y, "--y")
+    start = time.perf_counter()
+    wheel = read_wheel(args.wheel, nominal_radius=args.nominal_radius, side=args.side)
+    surface, where = _contact_surface(args)
+    S, y = (a.ravel() for a in np.meshgrid(S_values, y_values, indexing="ij"))
+    scan = contact_scan(surface, wheel, S, y, roll=args.roll, yaw=args.yaw, pivot_y=args.pivot_y, near=args.near,
+                        progress=args.progress)
+    write_scan_csv(args.out, scan)
+    two = int(np.count_nonzero(scan.n_contacts > 1))
+    print(f"wrote {args.out}: {S.size} positions ({S_values.size} S x {y_values.size} y) on {where}, "
+          f"dz {1000 * scan.dz.min():.4f}..{1000 * scan.dz.max():.4f} mm, first contact at y = "
+          f"{1000 * scan.y.min():.2f}..{1000 * scan.y.max():.2f} mm, two or more contacts at {two} positions "
+          f"({time.perf_counter() - start:.2f} s)")
+    return 0
+
+
+_CONTACT_HELP = """SOURCE is a CONTACT slices file (FILE.slcs; parts mode, along a straight
+reference line unless --track and --curve place it), or a native track file
+followed by its native profile file (TRACK PROFILES; thesis mode on the
+curve of --curve, default as declared in the profile file), optionally made
+the complete switch by --incoming and --outgoing plain-rail profile files.
+
+Positions are in metres in the surface's track frame: --S the wheel centre's
+track position, --y its lateral shift (to the left); a:b:n gives n values
+from a to b, a,b,c a list, a single number one value. Every S is combined
+with every y.
+
+The CSV has one header row and one row per (S, y), S outer:
+  S, shift       the position asked for (m)
+  dz             vertical shift of the wheel at first touch (m, up)
+  x, y, z        the first contact's rail point (m)
+  angle          its contact angle (rad)
+  radius         the wheel's rolling radius there (m)
+  y_wheel        its place on the wheel profile (m)
+  x_wheel        its distance ahead of the wheel centre (m)
+  n_contacts     local gap minima within --near
+  second_gap     the second contact's gap (m; nan when there is none)
+  second_y       its lateral place (m; nan when there is none)
+
+examples:
+  switchsurf contact switchsurf/data/contact/uk_crossing.slcs --profile-scale 1000 \\
+      --longitudinal not-a-knot --wheel switchsurf/data/contact/MBench_S1002_v3.prw \\
+      --S 0.2:0.3:101 --y 0 --out uk_scan.csv
+  switchsurf contact switchsurf/data/demo_track.csv switchsurf/data/demo_switch.csv \\
+      --incoming switchsurf/data/demo_incoming.csv --outgoing switchsurf/data/demo_outgoing.csv \\
+      --wheel switchsurf/data/contact/MBench_S1002_v3.prw --S 0:29:59 --y -0.004:0.004:5 --out demo_scan.csv
+"""
+
+
+def _add_contact(sub):
+    c = sub.add_parser("contact", help="first touch of a wheel on a running surface at many positions, to CSV",
+                       description="Lower a wheel of revolution onto the running surface at every (S, y)\n"
+                                   "position asked for and write where it first touches: the vertical shift,\n"
+                                   "the contacts, their angles and gaps (switchsurf.contact_scan).",
+                       epilog=_CONTACT_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("source", nargs="+", metavar="SOURCE",
+                   help="FILE.slcs, or TRACK PROFILES (native track and profile files)")
+    c.add_argument("--wheel", required=True,
+                   help="wheel profile file (.prw, .whl/.ban or two-column text, CONTACT's frame, mm)")
+    c.add_argument("--S", required=True, help="track positions of the wheel centre, a:b:n (m)")
+    c.add_argument("--y", default="0", help="lateral shifts of the wheel, a:b:n (m, to the left; default 0)")
+    c.add_argument("--out", required=True, help="output file (.csv)")
+    c.add_argument("--nominal-radius", type=float, default=0.46,
+                   help="wheel rolling radius at the profile origin (m, default 0.46)")
+    c.add_argument("--side", choices=("right", "left"), default="right",
+                   help="side of the track of the wheel and the rail (default right)")
+    c.add_argument("--roll", type=float, default=0.0, help="roll of the wheel about x (rad, default 0)")
+    c.add_argument("--yaw", type=float, default=0.0, help="yaw of the wheel about z (rad, default 0)")
+    c.add_argument("--pivot-y", type=float, default=None,
+                   help="lateral place of the wheelset centre at y = 0 from the rail's profile origin "
+                        "(m; needed with --roll or --yaw, e.g. 0.75)")
+    c.add_argument("--near", type=float, default=0.0005,
+                   help="gap (m) within which a further gap minimum is reported as a contact (default 0.0005)")
+    c.add_argument("--curve", choices=("left", "right"), default=None,
+                   help="track curve of the sections (TRACK PROFILES) or of --track (slices)")
+    c.add_argument("--incoming", default=None, help="profile file of the plain rail before the switch (thesis mode)")
+    c.add_argument("--outgoing", default=None, help="profile file of the plain rail after the switch (thesis mode)")
+    c.add_argument("--longitudinal", default=None,
+                   help="scheme in S: a spline kind for TRACK PROFILES (default cubic); auto, not-a-knot, "
+                        "adaptive or pchip for slices (default auto)")
+    c.add_argument("--track", default=None, help="native track file to place a slices file on (default: straight)")
+    c.add_argument("--profile-scale", type=float, default=None,
+                   help="mm per unit of plain-text slice profiles (1000 for metres; default: guessed per file)")
+    c.set_defaults(func=_contact)
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="switchsurf", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -159,15 +352,39 @@ def _parser():
     d.set_defaults(func=_demo)
     _add_build(sub)
     _add_build_slices(sub)
+    _add_contact(sub)
     return p
+
+
+#: Options whose value may be a range starting with a minus sign (argparse would take it for an option).
+_RANGE_OPTIONS = ("--S", "--y")
+
+
+def _attach_negative_ranges(argv):
+    """``--y -0.004:0.004:5`` → ``--y=-0.004:0.004:5``: argparse reads a lone ``-0.004`` as a number, but
+    not a range that starts with a minus sign."""
+    out, k = [], 0
+    while k < len(argv):
+        a = argv[k]
+        nxt = argv[k + 1] if k + 1 < len(argv) else ""
+        if a in _RANGE_OPTIONS and len(nxt) > 1 and nxt[0] == "-" and (nxt[1].isdigit() or nxt[1] == "."):
+            out.append(f"{a}={nxt}")
+            k += 2
+        else:
+            out.append(a)
+            k += 1
+    return out
 
 
 def main(argv=None):
     """Entry point; returns the process exit code."""
-    args = _parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = _parser().parse_args(_attach_negative_ranges(argv))
+    args.progress = stderr_bar()
     try:
         return args.func(args)
     except SwitchSurfError as exc:
+        args.progress.close()
         print(f"switchsurf: error: {exc}", file=sys.stderr)
         return 2
 

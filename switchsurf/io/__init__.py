@@ -3,7 +3,8 @@
 switchsurf's native text formats:
 
 - :mod:`~switchsurf.io.track` — track files (``switchsurf-track v1``);
-- :mod:`~switchsurf.io.profiles` — profile sections (``switchsurf-profiles v1``).
+- :mod:`~switchsurf.io.profiles` — profile sections (``switchsurf-profiles v1``);
+- :mod:`~switchsurf.io.scan` — contact scans as CSV, one row per wheel position.
 
 The field's formats (data in CONTACT's frame: mm, y to the right, z down):
 

@@ -1,0 +1,203 @@
+"""``switchsurf contact SOURCE --wheel FILE --S a:b:n --y a:b:n --out scan.csv`` end to end.
+
+The CSV is held against ``ss.contact_scan`` called directly on the same
+surface and wheel: the numbers are written as the shortest decimal that
+reads back as the same double, so they agree exactly.
+"""
+
+import warnings
+
+import numpy as np
+import pytest
+
+import switchsurf as ss
+from switchsurf import cli
+from switchsurf.cli import main
+from switchsurf.course.demo import track_path
+from switchsurf.io.scan import SCAN_COLUMNS
+from switchsurf.progress import StderrBar
+
+from contact_data import contact_dir
+
+DATA = track_path().parent
+WHEEL = str(DATA / "contact" / "MBench_S1002_v3.prw")
+DEMO = [str(track_path()), str(DATA / "demo_switch.csv")]
+ENDS = ["--incoming", str(DATA / "demo_incoming.csv"), "--outgoing", str(DATA / "demo_outgoing.csv")]
+
+
+def read_csv(path):
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    assert data.dtype.names == SCAN_COLUMNS
+    return np.atleast_1d(data)
+
+
+def assert_same_as_scan(data, scan):
+    np.testing.assert_array_equal(data["S"], scan.S)
+    np.testing.assert_array_equal(data["shift"], scan.shift)
+    for name in ("dz", "x", "y", "z", "angle", "y_wheel", "second_gap"):
+        np.testing.assert_array_equal(data[name], getattr(scan, name), err_msg=name)
+    np.testing.assert_array_equal(data["n_contacts"], scan.n_contacts)
+    np.testing.assert_array_equal(data["radius"], [t.contacts[0].radius for t in scan.touches])
+    np.testing.assert_array_equal(data["x_wheel"], [t.contacts[0].x_wheel for t in scan.touches])
+    second_y = [t.contacts[1].y if t.n_contacts > 1 else np.nan for t in scan.touches]
+    np.testing.assert_array_equal(data["second_y"], second_y)
+
+
+@pytest.fixture(scope="module")
+def wheel():
+    return ss.read_wheel(WHEEL, nominal_radius=0.46)
+
+
+def test_contact_on_the_uk_crossing_writes_the_scan(tmp_path, capsys, wheel):
+    """The full UK crossing at s = 239 mm across the wing rail → nose transfer (y = −0.9693 mm)."""
+    out = tmp_path / "uk.csv"
+    slcs = contact_dir() / "uk_crossing.slcs"
+    assert main(["contact", str(slcs), "--profile-scale", "1000", "--longitudinal", "not-a-knot",
+                 "--wheel", WHEEL, "--S", "0.239", "--y", "-0.00100:-0.00094:7", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith(f"wrote {out}: 7 positions (1 S x 7 y) on uk_crossing.slcs (148 slices on a straight")
+    assert "two or more contacts at 7 positions" in text and text.count("\n") == 1
+    data = read_csv(out)
+    surf = ss.SwitchSurface.from_slices(slcs, profile_scale=1000.0, longitudinal="not-a-knot")
+    scan = ss.contact_scan(surf, wheel, 0.239, np.linspace(-0.00100, -0.00094, 7))
+    assert_same_as_scan(data, scan)
+    # moving right (y falling) past y = -0.9693 mm, the first contact jumps from the wing rail (y < 0) to the nose
+    assert np.all(data["y"][:4] > 0.02) and np.all(data["y"][4:] < -0.03)
+    assert data["n_contacts"].dtype.kind == "f" and set(data["n_contacts"]) == {2.0}
+
+
+def test_contact_on_the_complete_demo_switch(tmp_path, capsys, wheel):
+    """TRACK PROFILES with the incoming and outgoing rail: every S with every y, S outer."""
+    out = tmp_path / "demo.csv"
+    assert main(["contact", *DEMO, *ENDS, "--wheel", WHEEL, "--S", "1:28:4", "--y", "-0.004:0.004:3",
+                 "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert ("12 positions (4 S x 3 y) on demo_switch.csv (9 sections on the right curve of demo_track.csv "
+            "with incoming and outgoing)") in text
+    data = read_csv(out)
+    track, sections = ss.demo.load()
+    incoming, outgoing = ss.demo.load_end_profiles()
+    surf = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
+    S, y = np.repeat(np.linspace(1, 28, 4), 3), np.tile([-0.004, 0.0, 0.004], 4)
+    assert_same_as_scan(data, ss.contact_scan(surf, wheel, S, y))
+    # single positions in one n_contacts == 1 row: nan for the second contact
+    one = data["n_contacts"] == 1
+    assert one.any() and np.all(np.isnan(data["second_gap"][one])) and np.all(np.isnan(data["second_y"][one]))
+
+
+def test_contact_with_roll_yaw_pivot_and_a_list_of_positions(tmp_path, wheel):
+    out = tmp_path / "rolled.csv"
+    slcs = contact_dir() / "cross_nose.slcs"
+    assert main(["contact", str(slcs), "--wheel", WHEEL, "--S", "-0.05,0.0,0.04", "--y", "-0.002",
+                 "--roll", "0.004", "--yaw", "-0.003", "--pivot-y", "0.75", "--near", "0.001",
+                 "--out", str(out)]) == 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ss.SwitchSurfWarning)
+        surf = ss.SwitchSurface.from_slices(slcs)
+    scan = ss.contact_scan(surf, wheel, [-0.05, 0.0, 0.04], -0.002, roll=0.004, yaw=-0.003, pivot_y=0.75,
+                           near=0.001)
+    assert_same_as_scan(read_csv(out), scan)
+
+
+def test_contact_on_the_left_side(tmp_path):
+    """--side left reads the wheel and the slices as their mirror images: the right-side result, y mirrored."""
+    slcs = str(contact_dir() / "wing_rail.slcs")
+    right, left = tmp_path / "right.csv", tmp_path / "left.csv"
+    assert main(["contact", slcs, "--wheel", WHEEL, "--S", "0.1", "--y", "0.002", "--out", str(right)]) == 0
+    assert main(["contact", slcs, "--wheel", WHEEL, "--side", "left", "--S", "0.1", "--y", "-0.002",
+                 "--out", str(left)]) == 0
+    r, lf = read_csv(right), read_csv(left)
+    assert abs(r["dz"][0] - lf["dz"][0]) < 1e-10 and abs(r["y"][0] + lf["y"][0]) < 1e-7
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--wheel", "missing.prw"], ["missing.prw", "wheel profile file not found"]),
+    (["--S", "0:1"], ["--S '0:1' is not a range of positions", "a:b:n"]),
+    (["--S", "0:1:1"], ["n = 1 positions cannot run from 0 to 1"]),
+    (["--y", "nan"], ["not finite"]),
+    (["--y", "0.5"], ["never meets the rail"]),
+    (["--S", "40"], ["outside"]),
+    (["--roll", "0.01"], ["pivot"]),
+    (["--out", "scan.txt"], ["written as CSV", "name the output file .csv"]),
+    (["--longitudinal", "akima"], ["not a scheme of parts mode", "not-a-knot"]),
+    (["--incoming", "in.csv"], ["holds its own end slices"]),
+    (["--curve", "right"], ["no --track"]),
+])
+def test_contact_refuses_bad_input_clearly(tmp_path, capsys, args, words):
+    base = {"--wheel": WHEEL, "--S": "0.0", "--y": "0", "--out": str(tmp_path / "scan.csv")}
+    extra = []
+    for k in range(0, len(args), 2):
+        if args[k] in base:
+            base[args[k]] = args[k + 1] if args[k] != "--out" else str(tmp_path / args[k + 1])
+        else:
+            extra += args[k:k + 2]
+    argv = ["contact", str(contact_dir() / "cross_nose.slcs")] + [x for kv in base.items() for x in kv] + extra
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("switchsurf: error: ")
+    for w in words:
+        assert w in err, err
+
+
+def test_contact_refuses_a_source_that_is_neither(tmp_path, capsys):
+    out = ["--wheel", WHEEL, "--S", "5", "--out", str(tmp_path / "s.csv")]
+    assert main(["contact", DEMO[1], *out]) == 2
+    assert "is not a slices file (.slcs)" in capsys.readouterr().err
+    assert main(["contact", *DEMO, DEMO[1], *out]) == 2
+    assert "3 SOURCE files" in capsys.readouterr().err
+    assert main(["contact", *DEMO, "--incoming", DEMO[1], *out]) == 2
+    assert "holds 9 sections; it must hold one" in capsys.readouterr().err
+    assert main(["contact", *DEMO, "--longitudinal", "not-a-knot", *out]) == 2
+    assert "not a spline kind" in capsys.readouterr().err
+    assert main(["contact", *DEMO, "--wheel", WHEEL, "--S", "5", "--out", str(tmp_path / "no" / "s.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot write the scan" in err and "folder exists" in err
+
+
+def test_negative_ranges_read_as_values():
+    assert cli._attach_negative_ranges(["contact", "--y", "-0.004:0.004:5", "--S", "-.1", "--roll", "-0.1"]) == [
+        "contact", "--y=-0.004:0.004:5", "--S=-.1", "--roll", "-0.1"]
+    np.testing.assert_array_equal(cli.positions("-0.004:0.004:5", "--y"), np.linspace(-0.004, 0.004, 5))
+
+
+# ------------------------------------------------------------------ the bar
+class Clock:
+    def __init__(self, step):
+        self.now, self.step = 0.0, step
+
+    def __call__(self):
+        self.now += self.step
+        return self.now
+
+
+@pytest.mark.parametrize("command, bars", [
+    (["contact", str(DATA / "contact" / "cross_nose.slcs"), "--wheel", WHEEL, "--S", "-0.05:0.05:40"],
+     ["reading slices [", "] 21/21\n", "first touch [", "] 40/40\n"]),
+    (["build", *DEMO, "--n-t", "3", "--n-S", "12"],
+     ["segmenting sections [", "] 9/9\n", "meshing [", "] 30/30\n", "writing "]),
+    (["build-slices", str(DATA / "contact" / "cross_nose.slcs"), "--n-t", "3", "--n-S", "12"],
+     ["reading slices [", "meshing [", "] 40/40\n"]),
+])
+def test_commands_draw_the_bar_for_long_work_only(tmp_path, capsys, monkeypatch, command, bars):
+    out = str(tmp_path / ("scan.csv" if command[0] == "contact" else "mesh.csv"))
+    # long: the fake clock passes a second at every reading
+    monkeypatch.setattr(cli, "stderr_bar", lambda: StderrBar(0.5, clock=Clock(1.0)))
+    assert main(command + ["--out", out]) == 0
+    err = capsys.readouterr().err
+    for b in bars:
+        assert b in err, err
+    # quick: the same job in a millisecond prints its result and nothing on stderr
+    monkeypatch.setattr(cli, "stderr_bar", lambda: StderrBar(0.5, clock=Clock(1e-6)))
+    assert main(command + ["--out", out]) == 0
+    text = capsys.readouterr()
+    assert text.err == "" and text.out.startswith("wrote ")
+
+
+def test_an_error_ends_the_bar_line_first(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(cli, "stderr_bar", lambda: StderrBar(0.0, clock=Clock(1.0)))
+    assert main(["contact", str(DATA / "contact" / "cross_nose.slcs"), "--wheel", WHEEL, "--S", "0",
+                 "--y", "0.5", "--out", str(tmp_path / "s.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "] 21/21\n" in err and err.endswith("] 0/1\n" + err.split("\n")[-2] + "\n")
+    last = err.split("\n")[-2]
+    assert last.startswith("switchsurf: error: ") and "the wheel never meets the rail" in last
