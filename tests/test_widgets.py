@@ -292,3 +292,67 @@ def test_crossing_section_beyond_the_slices_and_other_raw_slices(uk_crossing, ca
     res = views.show_crossing_section(surf, 0.150, slices=every_second)
     k = int(np.searchsorted(every_second.S, 0.150) - 1)
     assert res["neighbours"] == (k, k + 1) and every_second.S[k] < 0.150 < every_second.S[k + 1]
+
+
+# ------------------------------------------------------------ notebook 09: a wheel on the switch
+@pytest.fixture(scope="module")
+def complete_switch():
+    from switchsurf import demo
+
+    track, sections = demo.load()
+    incoming, outgoing = demo.load_end_profiles()
+    return ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
+
+
+@pytest.fixture(scope="module")
+def s1002():
+    return ss.read_wheel(ss.demo.contact_path("MBench_S1002_v3.prw"), nominal_radius=0.46)
+
+
+def test_contact_widget_follows_the_sliders(complete_switch, s1002):
+    from switchsurf.contact.brute import first_touch_brute
+
+    w = widgets.contact_widget(complete_switch, s1002, S=16.0, y_range=(-0.008, 0.008))
+    S_control, y_control = w.controls["S"], w.controls["y"]
+    assert S_control.continuous_update is False and y_control.continuous_update is False
+    assert (S_control.min, S_control.max) == complete_switch.S_range and S_control.step == 0.01
+    assert (y_control.min, y_control.max) == (-0.008, 0.008)
+    for S, y in ((16.09, 0.0), (20.0, -0.005), (5.0, 0.003)):
+        res = w.set(S=S, y=y)
+        direct = ss.first_touch(complete_switch, s1002, res["S"], res["y"])
+        assert res["dz"] == direct.dz and len(res["contacts"]) == direct.n_contacts
+        for c, d in zip(res["contacts"], direct.contacts):
+            assert (c["y"], c["z"], c["angle"], c["gap"]) == (d.y, d.z, d.angle, d.gap)
+        # independent: the brute-force mesh, and the literal gap function drawn beside
+        assert abs(first_touch_brute(complete_switch, s1002, res["S"], res["y"]).dz - res["dz"]) < 1e-8
+        assert abs(res["gap"].dz - res["dz"]) < 1e-9
+        # the printed lines say the same, rounded
+        head = [ln for ln in w.stdout.splitlines() if ln.startswith("S = ")][-1]
+        assert f"dz = {1000 * direct.dz:.4f} mm" in head
+        lines = [ln for ln in w.stdout.splitlines() if ln.lstrip().startswith("contact ")]
+        assert len(lines) == direct.n_contacts and f"y = {1000 * direct.contacts[0].y:8.3f} mm" in lines[0]
+
+
+def test_contact_widget_on_parts_mode_with_its_own_range(s1002):
+    nose = ss.SwitchSurface.from_slices(ss.demo.contact_path("cross_nose.slcs"))
+    w = widgets.contact_widget(nose, s1002, S_range=(-0.09, 0.09), y=0.001)
+    assert w.controls["S"].step == 1e-4 and w.controls["S"].value == 0.0
+    res = w.set(S=0.0)
+    assert res["dz"] == ss.first_touch(nose, s1002, 0.0, 0.001).dz
+
+
+def test_progress_bar_updates_its_widget(complete_switch, s1002):
+    bar = widgets.progress_bar("scan", display=False)
+    assert bar.bar.description == "scan" and bar.bar.value == 0
+    bar(3, 10, "first touch")
+    assert (bar.bar.value, bar.bar.max, bar.label.value) == (3, 10, "first touch 3/10")
+    assert bar.bar.bar_style == ""
+    bar(10, 10, "first touch")
+    assert bar.bar.value == 10 and bar.bar.bar_style == "success"
+    bar(2, 4, "next job")                      # a shorter job after a longer one
+    assert (bar.bar.value, bar.bar.max) == (2, 4)
+    # as the progress of a scan: at the end the bar is full
+    again = widgets.progress_bar(display=False)
+    ss.contact_scan(complete_switch, s1002, np.linspace(1.0, 28.0, 40), 0.0, progress=again)
+    assert again.bar.value == again.bar.max == 40 and again.calls == 3
+    assert "application/vnd.jupyter.widget-view+json" in again._repr_mimebundle_()

@@ -6,11 +6,14 @@ with them and :mod:`switchsurf.course.widgets` wires them to controls.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 __all__ = ["SMOOTHING_LAM", "demo_switch", "demo_surface", "profile_overshoot", "noisy_section", "with_kind",
            "normal_angle", "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
-           "format_choice_row", "CHOICE_HEADER"]
+           "format_choice_row", "CHOICE_HEADER", "GapFunction", "gap_function", "contact_transfers",
+           "transfer_position"]
 
 
 def demo_switch():
@@ -276,3 +279,260 @@ CHOICE_HEADER = (f"{'profile':13s} {'longitud.':13s} {'param.':10s} {'prof.os':>
                  f"{'crease':>8s} {'n-jump':>8s} {'Δnormal':>8s} {'Δheight':>9s} {'max|κ|':>8s} {'Δκ':>8s}\n"
                  f"{'':13s} {'':13s} {'':10s} {'µm':>9s} {'µm':>9s} {'mrad':>8s} {'mrad':>8s} "
                  f"{'mrad':>8s} {'µm':>9s} {'1/m':>8s} {'1/m':>8s}")
+
+
+# ------------------------------------------------------------- wheel on the rail (notebook 09)
+@dataclass(frozen=True)
+class GapFunction:
+    """The gap function of a wheel over a rail: the lowest gap on each wheel profile point's circle.
+
+    For profile point s at angle φ on its circle, with the wheel unrotated and
+    not lifted (dz = 0), G(s, φ) = R0 − ρ(s)·cos φ − h(S + ρ(s)·sin φ, y + y_w(s)),
+    and g(s) = min over φ of G(s, φ) (see :func:`gap_function`).
+
+    Attributes
+    ----------
+    S, shift : float
+        Wheel position (m) and lateral shift (m).
+    s : ndarray, shape (m,)
+        Arc length along the wheel profile (m).
+    y_wheel : ndarray, shape (m,)
+        y_w(s) (m); ``shift + y_wheel`` is the lateral place over the rail.
+    gap : ndarray, shape (m,)
+        g(s) (m); NaN where the point's circle meets no rail.
+    x : ndarray, shape (m,)
+        Where on the circle the minimum lies: x − S = ρ·sin φ* (m), ahead positive.
+    slope_x : ndarray, shape (m,)
+        The rail's slope ∂h/∂x there; at an interior minimum tan φ* = ∂h/∂x.
+    minima : list of dict
+        The local minima of g, deepest first: ``s``, ``y`` (lateral place, m),
+        ``gap`` (above the deepest, m), ``g`` (m), ``x`` (ahead of S, m).
+    dz : float
+        −min g: the lift at first touch (m).
+    """
+
+    S: float
+    shift: float
+    s: np.ndarray
+    y_wheel: np.ndarray
+    gap: np.ndarray
+    x: np.ndarray
+    slope_x: np.ndarray
+    minima: list
+    dz: float
+
+    @property
+    def y(self):
+        """Lateral place of each profile point over the rail, shift + y_w (m)."""
+        return self.shift + self.y_wheel
+
+
+def _golden(f, a, b, iterations):
+    """Golden-section search for the minimum of f on [a, b], elementwise (f takes and returns arrays)."""
+    r = (np.sqrt(5.0) - 1.0) / 2.0
+    c, d = b - r * (b - a), a + r * (b - a)
+    fc, fd = f(c), f(d)
+    for _ in range(iterations):
+        left = fc < fd
+        b, a = np.where(left, d, b), np.where(left, a, c)
+        new = np.where(left, b - r * (b - a), a + r * (b - a))
+        fnew = f(new)
+        c, d = np.where(left, new, d), np.where(left, c, new)
+        fc, fd = np.where(left, fnew, fd), np.where(left, fc, fnew)
+    return 0.5 * (a + b)
+
+
+class _Circles:
+    """G(s, φ) = R0 − ρ(s)·cos φ − h(S + ρ(s)·sin φ, y + y_w(s)) of an unrotated wheel, and its minimum
+    over φ on each profile point's circle within |ρ·sin φ| <= x_max (see :func:`gap_function`)."""
+
+    def __init__(self, surface, wheel, S, y, x_max, n_phi):
+        self.surface, self.wheel, self.S, self.y = surface, wheel, float(S), float(y)
+        self.x_max, self.u = float(x_max), np.linspace(-1.0, 1.0, int(n_phi))
+
+    def G(self, rho, yw, phi):
+        """G and the rail's slope ∂h/∂x at the circle point; NaN where there is no rail."""
+        from ..contact import rail_height
+
+        rho, yw, phi = np.broadcast_arrays(rho, yw, phi)
+        h, h_S, _ = rail_height(self.surface, self.S + rho * np.sin(phi), self.y + yw)
+        return self.wheel.nominal_radius - rho * np.cos(phi) - h, h_S
+
+    def lowest(self, s):
+        """(g, x, slope) at profile points s: min over φ by samples, then golden section between the
+        neighbours of the lowest sample (a sampled minimum lies within a step of the true one)."""
+        yw, zw = self.wheel.point(s)
+        rho = self.wheel.nominal_radius - zw
+        phi_max = np.arcsin(np.minimum(self.x_max / rho, 1.0))
+        G, _ = self.G(rho[:, None], yw[:, None], phi_max[:, None] * self.u[None, :])
+        G = np.where(np.isfinite(G), G, np.inf)
+        k = np.argmin(G, axis=1)
+        sample = G[np.arange(s.size), k]
+        has = np.isfinite(sample)
+        step = phi_max * (self.u[1] - self.u[0])
+
+        def f(p):
+            g, _ = self.G(rho, yw, p)
+            return np.where(np.isfinite(g), g, np.inf)
+
+        phi = _golden(f, np.maximum(phi_max * self.u[k] - step, -phi_max),
+                      np.minimum(phi_max * self.u[k] + step, phi_max), 30)        # 0.618**30 of a step
+        # where the search cannot improve on the sample (a rail edge in the bracket), keep the sample
+        phi = np.where(has & (f(phi) <= sample), phi, phi_max * self.u[k])
+        g, slope = self.G(rho, yw, phi)
+        nan = np.where(has, 0.0, np.nan)
+        return g + nan, rho * np.sin(phi) + nan, slope + nan
+
+
+def gap_function(surface, wheel, S, y=0.0, *, ds=1e-3, x_max=0.06, n_phi=61, near=0.0005):
+    """The gap function g(s) of an unrotated wheel at (S, y), computed literally (no contact locus).
+
+    For every profile point s (every ``ds`` of arc length) G(s, φ) is
+    evaluated on ``n_phi`` angles spread over |ρ·sin φ| <= ``x_max`` (a
+    window along the track around the wheel centre), and the lowest sample
+    is refined by golden-section search between its two neighbours. Only
+    :func:`switchsurf.contact.rail_height` is used, nothing of the contact
+    search. Each local minimum of the sampled g is refined by zooming in
+    along s — 33 samples across its two neighbouring intervals, 33 more
+    across the best one's neighbours, then the parabola through the best
+    three (ds/256 apart), each sample a minimisation over φ; a minimum
+    where g falls to the end of the rail is kept as sampled. Two minima
+    closer than about ``ds`` show as one.
+
+    The window stands for what the contact search does: it follows, per
+    profile point, the minimum it reaches from x = 0 (one branch of the
+    contact locus). A surface with a flaw further along the track (a fold,
+    an overshoot) would otherwise be seen by the far parts of the wheel.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+    wheel : WheelProfile
+    S, y : float
+        Wheel position and lateral shift (m); roll and yaw are zero.
+    ds : float
+        Spacing of the profile points (m).
+    x_max : float
+        Half-length (m) of the window along the track.
+    n_phi : int
+        Angles sampled on each circle.
+    near : float
+        Minima more than ``near`` (m) above the deepest are left out of ``minima``.
+
+    Returns
+    -------
+    GapFunction
+        ``dz`` is −(the deepest refined minimum).
+    """
+    circles = _Circles(surface, wheel, S, y, x_max, n_phi)
+    s = np.linspace(0.0, wheel.length, max(int(np.ceil(wheel.length / ds)), 2) + 1)
+    yw = wheel.point(s)[0]
+    g, x, slope = circles.lowest(s)
+    fin = np.isfinite(g)
+    gi = np.where(fin, g, np.inf)
+    left, right = np.r_[np.inf, gi[:-1]], np.r_[gi[1:], np.inf]
+    low = fin & (((gi <= left) & (gi < right)) | ((gi < left) & (gi <= right)))
+    interior = low & np.isfinite(left) & np.isfinite(right)
+    i = np.flatnonzero(interior)
+    minima = [{"s": float(s[j]), "g": float(g[j]), "x": float(x[j]), "y": float(y + yw[j])}
+              for j in np.flatnonzero(low & ~interior)]
+    if i.size:
+        # zoom in twice: 33 samples across the two neighbouring intervals, then across the best one's
+        # neighbours (ds/256 apart), and the parabola through the best and its neighbours
+        centre, half = s[i], np.full(i.size, ds)
+        k = np.linspace(-1.0, 1.0, 33)
+        for _ in range(2):
+            sv = np.clip(centre[:, None] + half[:, None] * k[None, :], 0.0, wheel.length)
+            gv = circles.lowest(sv.ravel())[0].reshape(sv.shape)
+            gv = np.where(np.isfinite(gv), gv, np.inf)
+            best = np.clip(np.argmin(gv, axis=1), 1, k.size - 2)
+            centre, half = sv[np.arange(i.size), best], half / 16.0
+        rows = np.arange(i.size)
+        g0, g1, g2 = gv[rows, best - 1], gv[rows, best], gv[rows, best + 1]
+        h = sv[rows, best + 1] - sv[rows, best]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            shift = np.where(g0 - 2 * g1 + g2 > 0, 0.5 * h * (g0 - g2) / (g0 - 2 * g1 + g2), 0.0)
+        s_min = np.where(np.isfinite(shift) & (np.abs(shift) <= h), centre + shift, centre)
+        g_min, x_min, _ = circles.lowest(s_min)
+        for j, sj, gj, xj in zip(i, s_min, g_min, x_min):
+            keep = gj <= g[j]                       # never worse than the sample it started from
+            minima.append({"s": float(sj if keep else s[j]), "g": float(gj if keep else g[j]),
+                           "x": float(xj if keep else x[j]),
+                           "y": float(y + (wheel.point(sj)[0] if keep else yw[j]))})
+    minima.sort(key=lambda c: c["g"])
+    for c in minima:
+        c["gap"] = c["g"] - minima[0]["g"]
+    minima = [c for c in minima if c["gap"] <= near]
+    return GapFunction(S=float(S), shift=float(y), s=s, y_wheel=yw, gap=g, x=x, slope_x=slope, minima=minima,
+                       dz=-minima[0]["g"] if minima else float("nan"))
+
+
+def contact_transfers(scan, split=0.0, along="S"):
+    """Where the first contact of a scan moves across the lateral line y = ``split`` (m).
+
+    Parameters
+    ----------
+    scan : ContactScan
+        Positions in order along ``along``.
+    split : float
+        A lateral place (m) between the two rails (the flangeway or the
+        valley between blade and stock rail).
+    along : {"S", "shift"}
+        The scanned variable.
+
+    Returns
+    -------
+    list of dict
+        Per crossing: ``between`` (the two neighbouring positions, m),
+        ``index`` (of the later one), ``from_y`` and ``to_y`` (the first
+        contact's lateral place before and after, m).
+    """
+    v = np.asarray(scan.S if along == "S" else scan.shift)
+    side = scan.y > split
+    out = []
+    for k in np.flatnonzero(side[1:] != side[:-1]) + 1:
+        out.append({"between": (float(v[k - 1]), float(v[k])), "index": int(k),
+                    "from_y": float(scan.y[k - 1]), "to_y": float(scan.y[k])})
+    return out
+
+
+def transfer_position(surface, wheel, between, *, along="S", S=None, y=0.0, split=0.0, tol=1e-9, near=0.0005):
+    """Bisection of :func:`switchsurf.first_touch` on which side of ``split`` the first contact lies.
+
+    Parameters
+    ----------
+    surface, wheel
+    between : (float, float)
+        Two positions (m) with the first contact on either side of y = split
+        (``contact_transfers(...)["between"]``).
+    along : {"S", "shift"}
+        Bisect in the track position S (at lateral shift ``y``) or in the
+        lateral shift (at track position ``S``).
+    tol : float
+        Width of the final interval (m).
+
+    Returns
+    -------
+    position : float
+        The middle of the final interval (m).
+    touch : FirstTouch
+        First touch there (both contacts, their gaps within a few tol).
+    """
+    from ..contact import first_touch
+
+    def place(v):
+        return first_touch(surface, wheel, v, y, near=near) if along == "S" else \
+            first_touch(surface, wheel, S, v, near=near)
+
+    a, b = (float(v) for v in between)
+    side_a = place(a).contacts[0].y > split
+    if (place(b).contacts[0].y > split) == side_a:
+        raise ValueError(f"the first contact lies on the same side of y = {split} m at {a} and {b}")
+    while abs(b - a) > tol:
+        mid = 0.5 * (a + b)
+        if (place(mid).contacts[0].y > split) == side_a:
+            a = mid
+        else:
+            b = mid
+    mid = 0.5 * (a + b)
+    return mid, place(mid)

@@ -755,3 +755,216 @@ def plot_toe_region(surface, *, S=None, y=None, sections_at=None):
     cut.grid(alpha=0.3)
     cut.legend(fontsize="small")
     return fig
+
+
+# ------------------------------------------------------------ wheel on the rail
+#: Colours of the first contact and of the further ones.
+CONTACT_COLOURS = ("tab:red", "tab:orange", "tab:purple", "tab:brown")
+
+
+def _rail_section(ax, surface, S, *, samples=120, **style):
+    """Draw the surface's cross-section at S, segment by segment (mm); NaN (absent parts) left out."""
+    t = np.linspace(0.0, 1.0, samples)
+    for j in range(surface.n_segments):
+        p = 1000 * surface.local_point(j, t, S)
+        ax.plot(p[:, 0], p[:, 1], **style)
+        style.pop("label", None)
+
+
+def plot_wheel_on_rail(surface, wheel, touch, ax=None, *, margin=0.012, samples=120):
+    """The wheel at first touch over the rail's cross-section, with its contacts.
+
+    In the track frame's yz-plane (mm): the rail section at the wheel's S
+    (black) and, where a contact lies ahead of or behind it, the section at
+    the contact's x (dashed, in the contact's colour); the wheel's profile
+    at the bottom of its circles, lifted by dz, (y + y_w, dz + z_w) (blue);
+    each contact's rail point (dot) with its normal (6 mm arrow).
+
+    Parameters
+    ----------
+    surface : RunningSurface
+    wheel : WheelProfile
+    touch : FirstTouch
+        Of an unrotated wheel (:func:`switchsurf.first_touch`).
+    ax : matplotlib.axes.Axes, optional
+    margin : float
+        Space (m) shown beyond the wheel's lateral extent.
+    samples : int
+        Points per segment of each section.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(9, 3.8), layout="constrained")
+    else:
+        fig = ax.figure
+    S, y, dz = touch.S, touch.shift, touch.dz
+    _rail_section(ax, surface, S, samples=samples, color="k", lw=1.3, label=f"rail at S = {S:.4f} m")
+    s = np.linspace(0.0, wheel.length, 600)
+    yw, zw = wheel.point(s)
+    ax.plot(1000 * (y + yw), 1000 * (dz + zw), color="tab:blue", lw=1.6, label=f"wheel, lifted by dz = {1000 * dz:.4f} mm")
+    for k, c in enumerate(touch.contacts):
+        col = CONTACT_COLOURS[k % len(CONTACT_COLOURS)]
+        if abs(c.x_wheel) > 0.5e-3:
+            _rail_section(ax, surface, c.x, samples=samples, color=col, lw=0.8, ls="--",
+                          label=f"rail at the contact {k + 1}, {1000 * c.x_wheel:+.1f} mm ahead")
+        ax.plot(1000 * c.y, 1000 * c.z, "o", color=col, ms=6,
+                label=f"contact {k + 1}: y = {1000 * c.y:.2f} mm, gap {1e6 * c.gap:.2f} µm")
+        ax.annotate("", (1000 * c.y + 6 * c.normal[1], 1000 * c.z + 6 * c.normal[2]), (1000 * c.y, 1000 * c.z),
+                    arrowprops=dict(arrowstyle="->", color=col, lw=1.2))
+    lo, hi = y + wheel.y_range[0] - margin, y + wheel.y_range[1] + margin
+    rail_top = max(1000 * float(np.nanmax(surface.height(S, np.linspace(lo, hi, 400)))), 1000 * (dz + zw.max()))
+    ax.set(xlim=(1000 * lo, 1000 * hi), ylim=(1000 * (dz + zw.min()) - 4, rail_top + 8), aspect="equal",
+           xlabel="y (mm), to the left",
+           ylabel="z (mm)", title=f"wheel at first touch, S = {S:.4f} m, y = {1000 * y:+.3f} mm")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small", loc="lower left")
+    return fig
+
+
+def plot_gap_function(gap, touch=None, ax=None, *, near=None):
+    """The gap function g(s) against the lateral place of each wheel profile point, with its minima.
+
+    g(s) = min over φ of G(s, φ) (:func:`switchsurf.course.analysis.gap_function`),
+    drawn as g − min g (mm) against y + y_w(s); its local minima (open
+    circles) and, when ``touch`` is given, the contacts of the first-touch
+    search (crosses). The band below ``near`` is shaded: minima in it count
+    as contacts.
+
+    Parameters
+    ----------
+    gap : GapFunction
+    touch : FirstTouch, optional
+    ax : matplotlib.axes.Axes, optional
+    near : float, optional
+        Default ``touch.near``, else 0.5 mm.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(9, 3.2), layout="constrained")
+    else:
+        fig = ax.figure
+    near = (touch.near if touch is not None else 5e-4) if near is None else near
+    low = -gap.dz
+    ax.axhspan(0, 1000 * near, color="0.92", zorder=0, label=f"within near = {1000 * near:g} mm")
+    ax.plot(1000 * gap.y, 1000 * (gap.gap - low), color="tab:blue", lw=1.3, label="g(s) − min g")
+    for k, c in enumerate(gap.minima):
+        ax.plot(1000 * c["y"], 1000 * c["gap"], "o", mfc="none", mec="k", ms=9, mew=1.2,
+                label="local minima of g" if k == 0 else None)
+    if touch is not None:
+        for k, c in enumerate(touch.contacts):
+            ax.plot(1000 * c.y, 1000 * c.gap, "x", color=CONTACT_COLOURS[k % len(CONTACT_COLOURS)], ms=8, mew=2,
+                    label="first_touch's contacts" if k == 0 else None)
+    ax.set(ylim=(-0.3 * 1000 * near, 6 * 1000 * near), xlabel="y + y_w(s) (mm), to the left",
+           ylabel="gap (mm)", title=f"gap function: dz = −min g = {1000 * gap.dz:.4f} mm")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small", loc="upper left")
+    return fig
+
+
+def plot_contact_scan(scan, ax=None, *, along="S", split=0.0, transfers=()):
+    """Where the wheel touches along a scan: the contacts' lateral place and the lift dz.
+
+    Top: the first contact's y (filled, coloured by the side of ``split`` it
+    lies on) and the second contact's (open) against the scanned variable;
+    bottom: dz. Transfers (positions, m) are drawn as vertical lines.
+
+    Parameters
+    ----------
+    scan : ContactScan
+    ax : sequence of two matplotlib.axes.Axes, optional
+    along : {"S", "shift"}
+        The scanned variable (m): the track position or the lateral shift.
+    split : float
+        Lateral place (m) between the two rails.
+    transfers : sequence of float
+        Positions (m) of the transfers to mark.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(2, 1, figsize=(10, 4.8), sharex=True, height_ratios=[1.4, 1], layout="constrained")
+    else:
+        fig = ax[0].figure
+    top, bottom = ax
+    v = np.asarray(scan.S if along == "S" else scan.shift)
+    scale, unit = (1.0, "m") if along == "S" and np.ptp(v) > 1.0 else (1000.0, "mm")
+    vv = scale * v
+    second = np.array([t.contacts[1].y if t.n_contacts > 1 else np.nan for t in scan.touches])
+    left = scan.y > split
+    top.plot(vv[left], 1000 * scan.y[left], ".", color="tab:red", ms=5, label=f"first contact, y > {1000 * split:g} mm")
+    top.plot(vv[~left], 1000 * scan.y[~left], ".", color="tab:blue", ms=5,
+             label=f"first contact, y < {1000 * split:g} mm")
+    top.plot(vv, 1000 * second, "o", mfc="none", mec="0.5", ms=4, label="second contact (within near)")
+    bottom.plot(vv, 1000 * scan.dz, color="k", lw=1.2)
+    for k, p in enumerate(transfers):
+        for a in ax:
+            a.axvline(scale * p, color="tab:green", lw=1, ls="--", label=("transfer" if k == 0 and a is top else None))
+    name = "S" if along == "S" else "lateral shift y"
+    top.set(ylabel="contact y (mm)", title=f"contacts along the scan ({scan.S.size} positions)")
+    bottom.set(xlabel=f"{name} ({unit})", ylabel="dz (mm)")
+    for a in ax:
+        a.grid(alpha=0.3)
+    top.legend(fontsize="x-small", loc="best")
+    return fig
+
+
+def plot_contact_points(surface, scan, ax=None, *, margin=0.01, n=200, cmap="terrain"):
+    """The contact points of a scan on the surface, seen from above.
+
+    The height z(S, y) of the surface around the points (blank where there
+    is no material) and each position's contacts at (x, y): the first
+    filled, the others open.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+    scan : ContactScan
+    ax : matplotlib.axes.Axes, optional
+    margin : float
+        Space (m) around the points, along and across.
+    n : int
+        Samples each way of the height map.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
+    else:
+        fig = ax.figure
+    xs = np.array([c.x for t in scan.touches for c in t.contacts])
+    ys = np.array([c.y for t in scan.touches for c in t.contacts])
+    lo_S, hi_S = max(xs.min() - margin, surface.S_range[0]), min(xs.max() + margin, surface.S_range[1])
+    S = np.linspace(lo_S, hi_S, n)
+    yy = np.linspace(ys.min() - 2 * margin, ys.max() + 2 * margin, n)
+    H = 1000 * surface.height(S[:, None], yy[None, :])
+    scale = 1.0 if hi_S - lo_S > 1.0 else 1000.0
+    unit = "m" if scale == 1.0 else "mm"
+    im = ax.pcolormesh(scale * S, 1000 * yy, H.T, shading="auto", cmap=cmap)
+    fig.colorbar(im, ax=ax, label="z (mm)")
+    ax.plot(scale * scan.x, 1000 * scan.y, "o", color="tab:red", ms=3.5, label="first contact")
+    rest = [(c.x, c.y) for t in scan.touches for c in t.contacts[1:]]
+    if rest:
+        rx, ry = np.array(rest).T
+        ax.plot(scale * rx, 1000 * ry, "o", mfc="none", mec="k", ms=4, label="further contacts (within near)")
+    ax.set(xlabel=f"x along the track ({unit})", ylabel="y (mm), to the left",
+           title="contact points on the surface, seen from above")
+    ax.legend(fontsize="x-small", loc="best")
+    return fig

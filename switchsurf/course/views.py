@@ -16,7 +16,7 @@ from .analysis import (CHOICE_HEADER, format_choice_row, noisy_section, profile_
                        spline_choice_numbers, with_kind)
 
 __all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_node_interpolation",
-           "show_surface", "show_spline_choice", "show_crossing_section"]
+           "show_surface", "show_spline_choice", "show_crossing_section", "show_contact"]
 
 
 def _render(fig):
@@ -550,3 +550,60 @@ def show_crossing_section(surface, S, slices=None, samples=80):
     _render(fig)
     return {"S": S, "neighbours": neighbours, "present": present, "parts": parts, "t": t, "points": points,
             "y_range": y_range, "z_range": z_range, "figure": fig}
+
+
+def show_contact(surface, wheel, S, y=0.0, near=0.0005, ds=1e-3):
+    """A wheel lowered onto the rail at (S, y): dz, its contacts, and the gap function (notebook 09).
+
+    Prints dz and, per contact, its lateral place y and height z (mm), its
+    contact angle (rad) and its gap (µm); draws the wheel over the rail's
+    cross-section (:func:`~switchsurf.course.plotting.plot_wheel_on_rail`)
+    and the gap function g(s) with its minima
+    (:func:`~switchsurf.course.plotting.plot_gap_function`). The first
+    touch is :func:`switchsurf.first_touch` (the contact locus); the gap
+    function is computed literally, by minimising over each wheel circle
+    (:func:`~switchsurf.course.analysis.gap_function`), so the two are
+    independent: dz = −min g, and the minima of g within ``near`` are the
+    contacts.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+    wheel : WheelProfile
+    S, y : float
+        Wheel position and lateral shift (m); the wheel is unrotated.
+    near : float
+        Second and further gap minima within ``near`` (m) are contacts.
+    ds : float
+        Spacing (m) of the gap function's profile points.
+
+    Returns
+    -------
+    dict
+        ``S``, ``y`` (m); ``touch`` (FirstTouch); ``dz`` (m); ``contacts``
+        (list of dict: ``x``, ``y``, ``z`` (m), ``angle`` (rad), ``gap`` (m));
+        ``gap`` (GapFunction); ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..contact import first_touch
+    from .analysis import gap_function
+    from .plotting import plot_gap_function, plot_wheel_on_rail
+
+    S, y = float(S), float(y)
+    touch = first_touch(surface, wheel, S, y, near=near)
+    gap = gap_function(surface, wheel, S, y, ds=ds, near=near)
+    contacts = [{"x": c.x, "y": c.y, "z": c.z, "angle": c.angle, "gap": c.gap} for c in touch.contacts]
+    print(f"S = {S:.4f} m, y = {1000 * y:+.3f} mm: dz = {1000 * touch.dz:.4f} mm, "
+          f"{touch.n_contacts} contact{'s' if touch.n_contacts != 1 else ''} (gap function: dz = "
+          f"{1000 * gap.dz:.4f} mm, {len(gap.minima)} minim{'a' if len(gap.minima) != 1 else 'um'} within "
+          f"{1000 * near:g} mm)")
+    for k, c in enumerate(touch.contacts):
+        print(f"  contact {k + 1}: y = {1000 * c.y:8.3f} mm, z = {1000 * c.z:8.3f} mm, "
+              f"angle = {c.angle:+.4f} rad, gap = {1e6 * c.gap:8.3f} µm, {1000 * c.x_wheel:+.2f} mm ahead")
+    fig, (a, b) = plt.subplots(2, 1, figsize=(10, 7), height_ratios=[1.35, 1], layout="constrained")
+    plot_wheel_on_rail(surface, wheel, touch, ax=a)
+    plot_gap_function(gap, touch, ax=b)
+    b.set_xlim(a.get_xlim())
+    _render(fig)
+    return {"S": S, "y": y, "touch": touch, "dz": touch.dz, "contacts": contacts, "gap": gap, "figure": fig}

@@ -19,12 +19,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..segments import segment_name
-from .views import (show_crossing_section, show_node_interpolation, show_profile, show_rotation, show_segments,
-                    show_spline_choice, show_surface, show_track_frame)
+from .views import (show_contact, show_crossing_section, show_node_interpolation, show_profile, show_rotation,
+                    show_segments, show_spline_choice, show_surface, show_track_frame)
 
 __all__ = ["Interactive", "WidgetCallbackError", "slider", "int_slider", "dropdown", "rotation_widget",
            "track_widget", "profile_widget", "segments_widget", "node_interpolation_widget", "surface_widget",
-           "spline_choice_widget", "crossing_widget"]
+           "spline_choice_widget", "crossing_widget", "contact_widget", "ProgressBar", "progress_bar"]
 
 
 class WidgetCallbackError(RuntimeError):
@@ -347,3 +347,104 @@ def crossing_widget(surface, S=None, slices=None, step=5e-4):
         slices=_fixed(slices),
         samples=_fixed(80),
     )
+
+
+def _step(span):
+    """A round slider step: a power of ten giving about 500 steps or more over ``span``."""
+    return 10.0 ** np.floor(np.log10(span / 500.0))
+
+
+def contact_widget(surface, wheel, S=None, y=0.0, *, S_range=None, y_range=(-0.01, 0.01), S_step=None,
+                   y_step=1e-4, near=0.0005):
+    """Sliders for the wheel's track position S and lateral shift y over a running surface (notebook 09).
+
+    Parameters
+    ----------
+    surface : RunningSurface
+    wheel : WheelProfile
+    S, y : float, optional
+        Initial position (m); S defaults to the middle of ``S_range``.
+    S_range : (float, float), optional
+        Slider range of S (m); default ``surface.S_range``.
+    y_range : (float, float)
+        Slider range of the lateral shift (m).
+    S_step, y_step : float, optional
+        Slider steps (m); S_step defaults to a power of ten giving at least 500 steps.
+    near : float
+        Further gap minima within ``near`` (m) are contacts.
+
+    Returns
+    -------
+    Interactive
+        Calls :func:`~switchsurf.course.views.show_contact`; ``result`` is its dict.
+    """
+    lo, hi = surface.S_range if S_range is None else S_range
+    lo, hi = float(lo), float(hi)
+    S = 0.5 * (lo + hi) if S is None else float(S)
+    S_step = _step(hi - lo) if S_step is None else S_step
+    digits = max(int(-np.floor(np.log10(S_step))), 0)
+    return Interactive(
+        show_contact,
+        surface=_fixed(surface),
+        wheel=_fixed(wheel),
+        S=slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
+        y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
+        near=_fixed(near),
+        ds=_fixed(1e-3),
+    )
+
+
+class ProgressBar:
+    """A progress callable backed by an ipywidgets ``IntProgress`` with a label beside it.
+
+    ``bar(done, total, message)`` (the :mod:`switchsurf.progress` protocol)
+    sets the bar's ``max`` to total and its ``value`` to done, and the label
+    to ``message done/total``; the bar turns green when done reaches total.
+    Pass it as ``progress=`` to a long function (``ss.contact_scan``).
+
+    Attributes
+    ----------
+    bar : ipywidgets.IntProgress
+    label : ipywidgets.Label
+    widget : ipywidgets.HBox
+        The two together, what is displayed.
+    calls : int
+        Updates received.
+    """
+
+    def __init__(self, description=""):
+        from ipywidgets import HBox, IntProgress, Label
+
+        self.bar = IntProgress(value=0, min=0, max=1, description=description)
+        self.label = Label("")
+        self.widget = HBox([self.bar, self.label])
+        self.calls = 0
+
+    def __call__(self, done, total, message=""):
+        total = max(int(total), 1)
+        if self.bar.max != total:
+            if self.bar.value > total:
+                self.bar.value = 0
+            self.bar.max = total
+        self.bar.value = min(int(done), total)
+        self.label.value = f"{message} {int(done)}/{total}".strip()
+        self.bar.bar_style = "success" if done >= total else ""
+        self.calls += 1
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+
+def progress_bar(description="", *, display=True):
+    """A :class:`ProgressBar`, shown at once in the notebook (``display=False`` to show it yourself).
+
+    Examples
+    --------
+    ``scan = ss.contact_scan(surface, wheel, S, y, progress=widgets.progress_bar("scan"))``
+    """
+    bar = ProgressBar(description)
+    if display:
+        from IPython.display import display as show
+
+        show(bar.widget)
+    return bar
