@@ -99,6 +99,20 @@ def test_contact_with_roll_yaw_pivot_and_a_list_of_positions(tmp_path, wheel):
     assert_same_as_scan(read_csv(out), scan)
 
 
+def test_contact_on_slices_placed_on_a_track_curve(tmp_path, wheel):
+    """The demo switch written as a slices file and placed back on the demo track's right curve."""
+    from switchsurf.io.slcs import write_slices
+    from switchsurf.surfaces.parts import SliceSet
+
+    track, sections = ss.demo.load()
+    write_slices(tmp_path / "demo.slcs", SliceSet.from_sections(sections))
+    out = tmp_path / "parts.csv"
+    assert main(["contact", str(tmp_path / "demo.slcs"), "--track", str(track_path()), "--curve", "right",
+                 "--wheel", WHEEL, "--S", "8:20:4", "--out", str(out)]) == 0
+    surf = ss.SwitchSurface.from_slices(tmp_path / "demo.slcs", curve=track.right)
+    assert_same_as_scan(read_csv(out), ss.contact_scan(surf, wheel, np.linspace(8, 20, 4), 0.0))
+
+
 def test_contact_on_the_left_side(tmp_path):
     """--side left reads the wheel and the slices as their mirror images: the right-side result, y mirrored."""
     slcs = str(contact_dir() / "wing_rail.slcs")
@@ -149,6 +163,8 @@ def test_contact_refuses_a_source_that_is_neither(tmp_path, capsys):
     assert "holds 9 sections; it must hold one" in capsys.readouterr().err
     assert main(["contact", *DEMO, "--longitudinal", "not-a-knot", *out]) == 2
     assert "not a spline kind" in capsys.readouterr().err
+    assert main(["contact", *DEMO, "--track", DEMO[0], *out]) == 2
+    assert "the track is the first SOURCE" in capsys.readouterr().err
     assert main(["contact", *DEMO, "--wheel", WHEEL, "--S", "5", "--out", str(tmp_path / "no" / "s.csv")]) == 2
     err = capsys.readouterr().err
     assert "cannot write the scan" in err and "folder exists" in err
