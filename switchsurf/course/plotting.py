@@ -806,7 +806,8 @@ def plot_wheel_on_rail(surface, wheel, touch, ax=None, *, margin=0.012, samples=
     _rail_section(ax, surface, S, samples=samples, color="k", lw=1.3, label=f"rail at S = {S:.4f} m")
     s = np.linspace(0.0, wheel.length, 600)
     yw, zw = wheel.point(s)
-    ax.plot(1000 * (y + yw), 1000 * (dz + zw), color="tab:blue", lw=1.6, label=f"wheel, lifted by dz = {1000 * dz:.4f} mm")
+    ax.plot(1000 * (y + yw), 1000 * (dz + zw), color="tab:blue", lw=1.6,
+            label=f"wheel, lifted by dz = {1000 * dz:.4f} mm")
     for k, c in enumerate(touch.contacts):
         col = CONTACT_COLOURS[k % len(CONTACT_COLOURS)]
         if abs(c.x_wheel) > 0.5e-3:
