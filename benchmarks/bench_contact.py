@@ -190,10 +190,11 @@ def transfers():
     S_t = bisect(lambda S: ss.first_touch(uk, wheel, S, 0.0).contacts[0].y < -0.01, 0.240, 0.260)
     print(f"   UK crossing, y = 0, rolling on: wing rail -> nose at S = {S_t * 1e3:.4f} mm")
     track, sections = ss.demo.load()
-    demo = ss.SwitchSurface(track.right, sections)
+    incoming, outgoing = ss.demo.load_end_profiles()
+    demo = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
     S_d = bisect(lambda S: ss.first_touch(demo, wheel, S, 0.0).contacts[0].y < -0.005, 15.0, 17.0)
     t = ss.first_touch(demo, wheel, S_d, 0.0)
-    print(f"   demo switch (thesis mode, track.right), y = 0: stock rail -> blade at S = {S_d:.6f} m; contacts at "
+    print(f"   complete demo switch (thesis mode, track.right), y = 0: stock rail -> blade at S = {S_d:.6f} m; contacts at "
           "y = " + ", ".join(f"{c.y * 1e3:.2f}" for c in t.contacts) + " mm")
 
 

@@ -538,7 +538,7 @@ def test_demo_switch_transfer_from_stock_rail_to_blade_is_a_jump():
     """Rolling along the demo switch at y = 0: the first contact jumps from the stock rail to the blade.
 
     The stock rail carries the wheel at y ≈ −24.7 mm until S = 16.0915 m
-    (bisection of first_touch: 16.0914756 m), then the rising blade at
+    (bisection of first_touch on the demo sections: 16.09145 m), then the rising blade at
     y ≈ +11.5 mm, both on the tread; around it both are reported.
     """
     track, sections = ss.demo.load()
@@ -669,7 +669,7 @@ def test_roll_or_yaw_needs_pivot():
 
 def test_wheel_that_never_meets_the_rail():
     surf = parts_surface(crown(0.3))
-    with pytest.raises(ContactError, match="never meets the rail at S = 0.5 m, y = 0.3 m") as err:
+    with pytest.raises(ContactError, match="S = 0.5 m: the wheel never meets the rail at y = 0.3 m") as err:
         first_touch(surf, cone_wheel(), 0.5, y=0.3)
     assert isinstance(err.value, SwitchSurfError)
     tsurf = thesis_surface(crown(0.3))

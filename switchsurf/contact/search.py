@@ -620,10 +620,10 @@ def _search(surface, wheel, S, y, roll, yaw, pivot, near, pivot_given=True, *, d
         i = int(np.argmin(valid.any(axis=1)))
         ylo, yhi = wheel.y_range
         raise ContactError(
-            f"the wheel never meets the rail at S = {S[i]:.6g} m, y = {y[i]:.6g} m: its profile spans y = "
+            f"the wheel never meets the rail at y = {y[i]:.6g} m: its profile spans y = "
             f"{y[i] + ylo:.6g} .. {y[i] + yhi:.6g} m and the rail y = {y_lo[i]:.6g} .. {y_hi[i]:.6g} m"
             if np.isfinite(y_lo[i]) else
-            f"the wheel never meets the rail at S = {S[i]:.6g} m, y = {y[i]:.6g} m: no rail under any point of "
+            f"the wheel never meets the rail at y = {y[i]:.6g} m: no rail under any point of "
             "its profile", S=float(S[i]),
             fix="place the wheel over the rail (check y, the wheel's side, and the profile's origin)")
     Gs_min = np.where(valid, G, np.inf).min(axis=1)
