@@ -12,7 +12,12 @@ Files (native ``switchsurf-profiles`` format, right rail, y and z in mm):
 - ``demo_incoming.csv``: the stock rail alone at S = 2 m, before the toe,
   at the lateral place y = −5 mm where the sections continue it;
 - ``demo_outgoing.csv``: the blade alone at full height and width at
-  S = 28 m, beyond the demo sections.
+  S = 28 m, beyond the demo sections;
+- ``demo_switch_breakpoints.csv`` (``switchsurf-breakpoints v1``): the
+  noise-free breakpoints of every section of ``demo_switch.csv``, one row
+  per breakpoint (``section,S,k,y,z,junction``, k = 0 … 3 in increasing y,
+  y and z in mm). Written whatever ``--noise`` says: it is the truth a
+  segmentation of the noisy variants is measured against.
 
 What the numbers are based on
 -----------------------------
@@ -59,19 +64,36 @@ Morphology on a grid: the envelope is evaluated on a 5 µm grid in y, the
 probe's closing (and the rounding of the blade edge, an opening) computed by
 the max/min over disc offsets; the resulting sample points lie on the true
 curves to well below 0.01 µm.
+
+Noise-free breakpoints
+----------------------
+The curvature of the exact profile changes sign where the probe's arc
+(z'' > 0) meets a rail (z'' < 0). :func:`true_breakpoints` finds those
+points from the same geometry in closed form — the arcs of both heads, the
+1:20 flanks, the planed face (a line), the R3 edge rounding (the circle
+tangent to face and head) and the probe circle tangent to both rails —
+not from the grid and not from a fit of the nodes. Where the probe rests on
+a straight piece (the planed face of the blade, S = 11.5 to 21.5 m), z'' is
+zero along it and the sign changes across the whole piece; the breakpoint
+is then its middle, as :mod:`switchsurf.segments` splits a flat run. The
+first and last breakpoint are the section's end nodes. The values agree with
+the grid morphology to the grid's 5 µm (a test checks it).
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
+import math
 import pathlib
 import sys
 
 import numpy as np
 
+from switchsurf.io._table import write_table
 from switchsurf.io.profiles import write_profiles
 from switchsurf.profile import ProfileSection
-from switchsurf.railhead import rail_head
+from switchsurf.railhead import head_arcs, rail_head
 
 DATA = pathlib.Path(__file__).resolve().parents[1] / "switchsurf" / "data"
 
@@ -91,6 +113,7 @@ FLANK = 12.0 * MM          # flank kept below each R13 corner (hidden parts)
 BIG_DROP = 1.0             # m: "no material here"
 
 S_SECTIONS = (4.0, 6.5, 9.0, 11.5, 14.5, 17.5, 21.5, 26.0)
+BREAKPOINTS = "demo_switch_breakpoints.csv"
 S_INCOMING, S_OUTGOING = 2.0, 28.0
 
 
@@ -153,8 +176,13 @@ def _sample(grid, f, y_lo, y_hi):
     return np.interp(t, s, gy), np.interp(t, s, gz)
 
 
+@functools.lru_cache(maxsize=None)
 def switch_profile(S):
-    """Nodes (y, z) in m of the running surface at right-rail S (see the module docstring)."""
+    """Nodes (y, z) in m of the running surface at right-rail S (see the module docstring).
+
+    Computed once per S (the noise-free sections and the breakpoints file
+    share them); the arrays are read-only.
+    """
     w = blade_width(S)
     lower = blade_lowering(S)
     y_stock = -w
@@ -171,7 +199,10 @@ def switch_profile(S):
     # From the stock rail's field-side R13 end to the blade's gauge-side one.
     y_lo = _r13_end(sy, sz, field=True)
     y_hi = _r13_end(by, bz, field=False)
-    return _sample(grid, surface, y_lo, y_hi)
+    y, z = _sample(grid, surface, y_lo, y_hi)
+    y.flags.writeable = False
+    z.flags.writeable = False
+    return y, z
 
 
 def _r13_end(y, z, field):
@@ -191,6 +222,197 @@ def single_rail(y_crown):
     """
     y, z = rail_head("60E1", INCLINATION, "right", spacing=SPACING)
     return y + y_crown, z
+
+
+# -- Noise-free breakpoints ----------------------------------------------------
+#
+# The same geometry in closed form: circular arcs and straight lines, no grid.
+# The profile's curvature changes sign where the probe's arc (z'' > 0) meets a
+# rail (z'' < 0); where it meets a straight piece instead (a flank, the planed
+# face of the blade), z'' = 0 along that piece and the breakpoint is its middle.
+
+
+def _piece_arc(centre, radius, lo, hi, name):
+    """A convex arc (material inside) at polar angles lo <= a <= hi (rad, from +y towards +z)."""
+    return {"kind": "arc", "c": np.asarray(centre, dtype=float), "r": float(radius),
+            "lo": float(lo), "hi": float(hi), "name": name}
+
+
+def _piece_line(p0, p1, name):
+    """A straight piece from p0 to p1, material on the side away from its upward normal."""
+    p0, p1 = np.asarray(p0, dtype=float), np.asarray(p1, dtype=float)
+    d = (p1 - p0) / np.hypot(*(p1 - p0))
+    n = np.array([-d[1], d[0]])
+    return {"kind": "line", "p0": p0, "p1": p1, "d": d, "n": n if n[1] > 0 else -n, "name": name}
+
+
+def _head_pieces(dy, dz):
+    """Pieces of the inclined 60E1 outline with FLANK flanks, shifted by (dy, dz), field side first."""
+    phi = -math.atan(INCLINATION)
+    c, s = math.cos(phi), math.sin(phi)
+
+    def place(p):
+        return np.array([c * p[0] - s * p[1] + dy, s * p[0] + c * p[1] + dz])
+
+    names = ("R300", "R80", "R13")
+    right, left = [], []
+    for (centre, radius, a0, a1), name in zip(head_arcs("60E1"), names):
+        right.append(_piece_arc(place(centre), radius, a1 + phi, a0 + phi, "gauge-side " + name))
+        mirrored = np.array([-centre[0], centre[1]])
+        left.append(_piece_arc(place(mirrored), radius, math.pi - a0 + phi, math.pi - a1 + phi,
+                               "field-side " + name))
+    centre, radius, _, a1 = head_arcs("60E1")[-1]
+    end = centre + radius * np.array([math.cos(a1), math.sin(a1)])
+    down = np.array([1 / 20, -1.0]) / math.hypot(1 / 20, 1.0)
+    gauge_flank = _piece_line(place(end), place(end + FLANK * down), "gauge-side flank")
+    mirror = np.array([-1.0, 1.0])
+    field_flank = _piece_line(place(mirror * (end + FLANK * down)), place(mirror * end), "field-side flank")
+    return [field_flank] + left[::-1] + right + [gauge_flank]
+
+
+def _arc_point(piece, a):
+    return piece["c"] + piece["r"] * np.array([math.cos(a), math.sin(a)])
+
+
+def _foot(piece, p):
+    """Nearest point of a piece to p, and whether p lies outside the material there."""
+    if piece["kind"] == "arc":
+        v = p - piece["c"]
+        a = math.atan2(v[1], v[0])
+        a += 2 * math.pi * round((0.5 * (piece["lo"] + piece["hi"]) - a) / (2 * math.pi))
+        if piece["lo"] <= a <= piece["hi"]:
+            return piece["c"] + piece["r"] * v / np.hypot(*v), bool(np.hypot(*v) > piece["r"]), True
+        ends = [_arc_point(piece, piece["lo"]), _arc_point(piece, piece["hi"])]
+        q = min(ends, key=lambda e: np.hypot(*(p - e)))
+        return q, True, False
+    t = float(np.dot(p - piece["p0"], piece["d"]))
+    length = float(np.hypot(*(piece["p1"] - piece["p0"])))
+    inside = 0.0 <= t <= length
+    q = piece["p0"] + min(max(t, 0.0), length) * piece["d"]
+    return q, bool(np.dot(p - q, piece["n"]) > 0) if inside else True, inside
+
+
+def _offset_meets(a, b, radius):
+    """Points at distance ``radius`` outside both pieces' carrier curves (circle or line)."""
+    def as_circle(piece):
+        return piece["c"], piece["r"] + radius
+
+    def as_line(piece):
+        return piece["p0"] + radius * piece["n"], piece["d"]
+
+    if a["kind"] == "line" and b["kind"] == "arc":
+        a, b = b, a
+    if a["kind"] == "arc" and b["kind"] == "arc":
+        (c1, r1), (c2, r2) = as_circle(a), as_circle(b)
+        d = float(np.hypot(*(c2 - c1)))
+        if d == 0 or d > r1 + r2 or d < abs(r1 - r2):
+            return []
+        x = (d * d + r1 * r1 - r2 * r2) / (2 * d)
+        h = math.sqrt(max(r1 * r1 - x * x, 0.0))
+        e = (c2 - c1) / d
+        base = c1 + x * e
+        return [base + h * np.array([-e[1], e[0]]), base - h * np.array([-e[1], e[0]])]
+    if a["kind"] == "arc":
+        (c, r), (p, d) = as_circle(a), as_line(b)
+        w = p - c
+        bq, cq = float(np.dot(w, d)), float(np.dot(w, w)) - r * r
+        disc = bq * bq - cq
+        if disc < 0:
+            return []
+        return [p + t * d for t in (-bq + math.sqrt(disc), -bq - math.sqrt(disc))]
+    (p1, d1), (p2, d2) = as_line(a), as_line(b)
+    det = d1[0] * (-d2[1]) - d1[1] * (-d2[0])
+    if abs(det) < 1e-15:
+        return []
+    t = ((p2 - p1)[0] * (-d2[1]) - (p2 - p1)[1] * (-d2[0])) / det
+    return [p1 + t * d1]
+
+
+def _z_on(pieces, y):
+    """Height of the upper outline at lateral y, and the piece there."""
+    for piece in pieces:
+        if piece["kind"] == "arc":
+            c, r = piece["c"], piece["r"]
+            if abs(y - c[0]) <= r:
+                a = math.acos((y - c[0]) / r)
+                if piece["lo"] <= a <= piece["hi"]:
+                    return c[1] + r * math.sin(a), piece
+    raise ValueError(f"no arc of the outline above y = {y}")
+
+
+def _blade_pieces(S):
+    """Pieces of the blade after planing and edge rounding, field side first (the cut-away part left out)."""
+    head = _head_pieces(0.0, -blade_lowering(S))
+    face = -blade_width(S) + 36.0 * MM
+    top, piece = _z_on(head, face)
+    # The bevel cuts only if it runs below the head just to the field side of the face.
+    a = math.acos((face - piece["c"][0]) / piece["r"])
+    slope = -1.0 / math.tan(a)                       # dz/dy of the arc at the face
+    if slope >= BEVEL:
+        return head
+    d = np.array([1.0, BEVEL]) / math.hypot(1.0, BEVEL)
+    inward = np.array([d[1], -d[0]])                 # from the bevel into the material
+    start = next(k for k, q in enumerate(head) if q is piece)
+    for k in range(start, len(head)):
+        arc = head[k]
+        if arc["kind"] != "arc":
+            break
+        # Edge rounding: radius R_EDGE, tangent to the bevel and inside the arc.
+        p = np.array([face, top]) + R_EDGE * inward
+        w = p - arc["c"]
+        rr = arc["r"] - R_EDGE
+        bq, cq = float(np.dot(w, d)), float(np.dot(w, w)) - rr * rr
+        for t in (-bq + math.sqrt(max(bq * bq - cq, 0.0)), -bq - math.sqrt(max(bq * bq - cq, 0.0))):
+            q = p + t * d
+            u = (q - arc["c"]) / rr
+            at = math.atan2(u[1], u[0])
+            on_bevel = q - R_EDGE * inward
+            if arc["lo"] <= at <= arc["hi"] and on_bevel[0] <= face:
+                edge_a = math.atan2(inward[1], inward[0]) + math.pi       # towards the bevel from q
+                rounding = _piece_arc(q, R_EDGE, at, edge_a, "edge rounding R3")
+                bevel = _piece_line(on_bevel - 0.02 * d, on_bevel, "planed face")
+                rest = [dict(arc, lo=arc["lo"], hi=at)] + head[k + 1:]
+                return [bevel, rounding] + rest
+    raise ValueError(f"no edge rounding found at S = {S}")
+
+
+def _probe(S):
+    """Centre of the probe resting on both rails, and its two contacts (piece, point)."""
+    stock = _head_pieces(-blade_width(S), 0.0)
+    blade = _blade_pieces(S)
+    found = []
+    for a in stock:
+        for b in blade:
+            for p in _offset_meets(a, b, R_PROBE):
+                fa, out_a, in_a = _foot(a, p)
+                fb, out_b, in_b = _foot(b, p)
+                if not (in_a and in_b and out_a and out_b):
+                    continue
+                clear = all(np.hypot(*(p - _foot(q, p)[0])) >= R_PROBE * (1 - 1e-9) for q in stock + blade)
+                if clear and not any(np.hypot(*(p - f[0])) < 1e-9 for f in found):
+                    found.append((p, a, fa, b, fb))
+    if len(found) != 1:
+        raise ValueError(f"{len(found)} resting places of the probe at S = {S}")
+    return found[0]
+
+
+def true_breakpoints(S):
+    """Interior breakpoints of the exact profile at S: ((y, z) in m, what meets there), increasing y."""
+    _, stock_piece, t1, blade_piece, t2 = _probe(S)
+    out = []
+    if stock_piece["kind"] == "arc":
+        out.append((t1, f"stock rail {stock_piece['name']} | probe arc"))
+    else:  # the probe rests on the stock rail's flank: z'' = 0 from the R13 corner down to it
+        flat = float(np.hypot(*(t1 - stock_piece["p0"])))
+        out.append((0.5 * (stock_piece["p0"] + t1),
+                    f"middle of the stock rail's {stock_piece['name']} ({flat / MM:.2f} mm straight)"))
+    if blade_piece["kind"] == "arc":
+        out.append((t2, f"probe arc | blade {blade_piece['name']}"))
+    else:  # on the planed face: z'' = 0 from the contact up to the edge rounding
+        flat = float(np.hypot(*(blade_piece["p1"] - t2)))
+        out.append((0.5 * (t2 + blade_piece["p1"]),
+                    f"middle of the blade's {blade_piece['name']} ({flat / MM:.2f} mm straight)"))
+    return out
 
 
 def _noisy(z, sigma, rng):
@@ -221,6 +443,22 @@ def build(noise=0.0, seed=0):
     return switch, incoming, outgoing
 
 
+def breakpoint_rows(switch):
+    """Rows (section, S, k, y, z, junction) of the breakpoints file, y and z in m.
+
+    ``switch`` are the noise-free demo sections (their end nodes are the
+    breakpoints k = 0 and 3); the interior ones come from
+    :func:`true_breakpoints`, rounded to 0.1 µm like the nodes.
+    """
+    rows = []
+    for sec in switch:
+        ends = [((sec.y[0], sec.z[0]), "first node"), ((sec.y[-1], sec.z[-1]), "last node")]
+        inner = [(tuple(_rounded(p)), what) for p, what in true_breakpoints(sec.S)]
+        for k, ((y, z), what) in enumerate([ends[0]] + inner + [ends[1]]):
+            rows.append((sec.label, sec.S, k, float(y), float(z), what))
+    return rows
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=pathlib.Path, default=DATA, help="output directory")
@@ -236,6 +474,16 @@ def main(argv=None):
                              ("demo_incoming.csv", incoming, "incoming profile: the 60E1 stock rail alone, 1:40"),
                              ("demo_outgoing.csv", outgoing, "outgoing profile: the blade at full height, 1:40")):
         write_profiles(args.out / name, secs, units=units, comments=[what] + note)
+    clean = switch if args.noise == 0 else build()[0]
+    write_table(args.out / BREAKPOINTS, fmt="breakpoints", version=1, directives={"curve": "right"},
+                header=["section", "S", "k", "y", "z", "junction"], units=units,
+                rows=breakpoint_rows(clean),
+                comments=["noise-free breakpoints of demo_switch.csv: where the curvature of the exact "
+                          "profile changes sign (pattern -1 +1 -1)",
+                          "k = 0 ... 3 in increasing y; 0 and 3 are the first and last node; a straight "
+                          "piece between opposite curvatures is split at its middle",
+                          "generated by scripts/make_demo_switch.py from the closed-form geometry "
+                          "(arcs and lines; no fit of the data)"])
     return 0
 
 

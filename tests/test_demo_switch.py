@@ -1,5 +1,6 @@
 """The bundled demo switch: reproducible, three segments everywhere, a rising blade."""
 
+import importlib.util
 import math
 import pathlib
 import subprocess
@@ -10,10 +11,11 @@ import pytest
 from scipy import interpolate
 
 from switchsurf import check_segment_counts, rail_head, read_profiles
+from switchsurf.io._table import read_table
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DATA = ROOT / "switchsurf" / "data"
-FILES = ("demo_switch.csv", "demo_incoming.csv", "demo_outgoing.csv")
+FILES = ("demo_switch.csv", "demo_incoming.csv", "demo_outgoing.csv", "demo_switch_breakpoints.csv")
 PROBE_RADIUS = 3e-3            # the generator's stated probe radius (m)
 
 
@@ -117,6 +119,9 @@ def test_optional_noise_is_seeded(tmp_path):
     noisy = (tmp_path / "a" / "demo_switch.csv").read_bytes()
     assert noisy == (tmp_path / "b" / "demo_switch.csv").read_bytes()
     assert noisy != (DATA / "demo_switch.csv").read_bytes()
+    # the truth a noisy variant is measured against does not depend on the noise
+    truth = (tmp_path / "a" / "demo_switch_breakpoints.csv").read_bytes()
+    assert truth == (DATA / "demo_switch_breakpoints.csv").read_bytes()
     clean = read_profiles(DATA / "demo_switch.csv")
     rough = read_profiles(tmp_path / "a" / "demo_switch.csv")
     dz = np.concatenate([np.asarray(r.z) - np.asarray(c.z) for r, c in zip(rough, clean)])
@@ -145,3 +150,82 @@ def test_plot_sections_colours_segments_and_marks_breakpoints(sections):
     fig, ax = plt.subplots()
     assert plot_sections(sections[0], ax=ax) is fig
     plt.close(fig)
+
+
+def _generator():
+    spec = importlib.util.spec_from_file_location("make_demo_switch", ROOT / "scripts" / "make_demo_switch.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def read_truth():
+    """{section id: (S, (4, 2) array of breakpoints (y, z) in m, list of junction texts)}."""
+    table = read_table(DATA / "demo_switch_breakpoints.csv", fmt="breakpoints", versions={1},
+                       columns={"section": "text", "S": "length", "k": "text", "y": "length",
+                                "z": "length", "junction": "text"})
+    c = table.columns
+    out = {}
+    for sid, S, k, y, z, what in zip(c["section"], c["S"], c["k"], c["y"], c["z"], c["junction"]):
+        _, pts, names = out.setdefault(int(sid), (S, [], []))
+        assert int(k) == len(pts)
+        pts.append((y, z))
+        names.append(what)
+    return {sid: (S, np.array(pts), names) for sid, (S, pts, names) in out.items()}
+
+
+def test_breakpoints_file_names_every_section_and_its_ends(sections):
+    truth = read_truth()
+    assert sorted(truth) == [s.label for s in sections]
+    for sec in sections:
+        S, pts, names = truth[sec.label]
+        assert S == sec.S and pts.shape == (4, 2)
+        assert np.all(np.diff(pts[:, 0]) > 0)
+        assert tuple(pts[0]) == (sec.y[0], sec.z[0]) and tuple(pts[-1]) == (sec.y[-1], sec.z[-1])
+        assert "R13 | probe arc" in names[1]
+        assert names[2].startswith(("probe arc | blade", "middle of the blade's planed face"))
+
+
+def test_breakpoints_lie_on_the_sampled_profile(sections):
+    # A parametric cubic through the nodes (in summed chord length) follows
+    # the arcs to about a micrometre next to the jumps of curvature, where the
+    # breakpoints are; the truth must lie on it.
+    truth = read_truth()
+    for sec in sections:
+        y, z = sec.y, np.asarray(sec.z)
+        s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+        curve = interpolate.CubicSpline(s, np.stack([y, z], axis=1))
+        fine = curve(np.linspace(0.0, s[-1], 200001))
+        for p in truth[sec.label][1][1:3]:
+            assert np.min(np.hypot(*(fine - p).T)) < 3e-6
+
+
+def test_breakpoints_agree_with_the_generators_grid_morphology():
+    # Independent of the closed form: where the probe's closing leaves the
+    # envelope of the two rails on the generator's own 5 µm grid, and where
+    # the planed face (seen on that grid) ends.
+    g = _generator()
+    truth = read_truth()
+    for S, pts, names in truth.values():
+        w, lower = g.blade_width(S), g.blade_lowering(S)
+        grid = np.arange(round((-w - 0.05) / g.GRID), round(0.05 / g.GRID) + 1) * g.GRID
+        stock, _ = g._head_on_grid(grid, -w, 0.0)
+        blade, _ = g._head_on_grid(grid, 0.0, -lower)
+        face = -w + 36.0 * g.MM
+        top = float(np.interp(face, grid, blade))
+        line = top + g.BEVEL * (grid - face)
+        planed = np.where(grid < face, np.minimum(blade, line), blade)
+        rounded = g.opening(planed, g.R_EDGE)
+        envelope = np.maximum(stock, rounded)
+        inside = (grid >= pts[0, 0]) & (grid <= pts[-1, 0])          # the sampled range
+        bridge = np.flatnonzero((g.closing(envelope, g.R_PROBE) > envelope + 1e-9) & inside)
+        assert np.all(np.diff(bridge) == 1)                   # one valley
+        touch = grid[bridge[0] - 1], grid[bridge[-1] + 1]
+        assert pts[1, 0] == pytest.approx(touch[0], abs=10e-6)
+        if names[2].startswith("middle"):
+            on_face = (grid > touch[1] - 1e-9) & (grid < face) & (np.abs(rounded - line) < 1e-9)
+            ends = grid[on_face][[0, -1]]
+            assert ends[0] == pytest.approx(touch[1], abs=10e-6)
+            assert pts[2, 0] == pytest.approx(ends.mean(), abs=10e-6)
+        else:
+            assert pts[2, 0] == pytest.approx(touch[1], abs=10e-6)
