@@ -96,12 +96,26 @@ residual exceeds ``spike_mad``·σ_φ while both neighbours' residuals have the
 opposite sign and together at least half its size; a corner or a change of
 curvature does not look like that. Of a flagged node and its two neighbours
 the one farthest from the cubic through its own four nearest neighbours is
-dropped — near a change of curvature a spike's neighbour can have the larger
-residual — one per three nodes, and the test is repeated until nothing is
-flagged (at most a tenth of the points go). The first and last point cannot
-be told from a corner and are never dropped, nor are spikes closer together
-than about three points (they are no longer isolated). A spike displaced
-along a near-vertical face barely turns the polyline and, harmlessly, stays.
+dropped: near a change of curvature a spike's neighbour can have the larger
+residual.
+
+Two spikes side by side or one node apart (1 % of spikes on a 170-point
+head gives such a pair in about one profile in forty) do not have that
+signature, and a raised pair is a valley half a millimetre wide. On every
+five consecutive turning angles the shapes of two spikes are therefore
+fitted by least squares; the pair is flagged when each height is as
+significant as a single spike's must be, the two explain more than any one
+of them by spike_mad²·σ_φ², and what is left is noise (at most
+3·(1.5 σ_φ)² in squares). Where a single node is flagged nearby, the pair
+must also beat it when both are allowed a step in the turning angle (a
+change of curvature) anywhere around them, by spike_mad²·σ_φ²: one spike
+beside a change of curvature can otherwise pass for two.
+
+The strongest finds, pairs first and one per three nodes, are dropped and
+the test repeated until nothing is flagged (at most a tenth of the points
+go). The first and last point cannot be told from a corner and are never
+dropped, nor are clusters of three or more. A spike displaced along a
+near-vertical face barely turns the polyline and, harmlessly, stays.
 
 Evidence and the default threshold
 ~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~
@@ -111,15 +125,21 @@ breakpoints, and at the profile's ends the fitted angle of the first and
 last chord (half a chord inside the end). A segment whose evidence is below
 ``min_turn`` is not supported by the data. The default,
 :data:`DEFAULT_MIN_TURN` = 0.3 rad, lies between two measured distributions
-(``benchmarks/bench_pattern.py``, 1600 noisy variants of the eight demo
-sections per case, 2412 plain heads): the valley of a real switch section
-turns the tangent by at least 0.79 rad (0.84 rad at 20 µm noise without
-spikes; 0.92 rad exact, at the toe, where the valley is narrowest), while
-the valley the fit forces on a plain 60E1 or 54E1 head (upright, 1:40,
-1:20) turns it by at most 0.17 rad with 20 µm of noise and spikes, 0.08 rad
-at 10 µm, 0 on exact data. The margin is a factor 2.6 above and 1.8 below;
-the forced valley's turn grows about in proportion to the noise, so profiles
-noisier than about 30 µm need a larger ``min_turn`` (or smoothing first).
+(``python benchmarks/bench_pattern.py --runs 200``: 8000 noisy variants of
+the eight demo sections, 9612 plain heads):
+
+- the valley of a real switch section turns the tangent by at least
+  0.82 rad (0.84 rad with 20 µm of noise, 0.87 rad with 10 µm; 0.92 rad on
+  the exact data at the toe, where the valley is narrowest);
+- the valley the fit forces on a plain 60E1 or 54E1 head (upright, 1:40,
+  1:20, either rail, either direction) turns it by at most 0.11 rad with
+  10 µm of noise and 0.17 rad with 20 µm (0 on exact data); with 1 % of the
+  points spiked, 99 % stay below 0.14 rad, and the few that do not are two
+  or three spikes close together at 20 µm (3 heads in 2400 reached 0.48 rad).
+
+So 0.3 rad is 2.7 times below the least real valley and 1.8 times above the
+noise-only forced valley at 20 µm. The forced valley grows with the noise;
+profiles much noisier than 20 µm may need a larger ``min_turn``.
 """
 
 from __future__ import annotations
@@ -143,13 +163,13 @@ __all__ = [
 ]
 
 #: Least turn (rad) of the tangent across a segment for the data to support it:
-#: real switch valleys turn >= 0.79 rad, forced ones on plain heads <= 0.17 rad
+#: real switch valleys turn >= 0.82 rad, forced ones on plain heads <= 0.17 rad
 #: at 20 µm noise (see "Evidence and the default threshold" above).
 DEFAULT_MIN_TURN = 0.3
 
 #: Spike threshold, in robust standard deviations of the turning-angle residual.
 #: At 5 a ±0.2 mm spike is found on 0.5 mm spacing up to about 20 µm of noise,
-#: and about one good point in 15 000 is dropped with them.
+#: and about one good point in 30 000 is dropped with them.
 DEFAULT_SPIKE_MAD = 5.0
 
 _WHERE_KEYS = ("file", "line", "section", "S")
@@ -173,8 +193,9 @@ class PatternSegmentation:
     ----------
     breakpoints_s : ndarray, shape (m + 1,)
         Arc length of the segment ends along the cleaned polyline (summed
-        chord length from its first point), increasing; ``0`` and the total
-        length included.
+        chord length from its first point), ``0`` and the total length
+        included; increasing (two coincide only if the noise hides a segment
+        entirely, and its evidence is then about 0).
     breakpoints_y, breakpoints_z : ndarray, shape (m + 1,)
         The points at ``breakpoints_s`` on the cleaned polyline; the first
         and last are the first and last kept input points.
@@ -348,7 +369,7 @@ def _robust_sigma(r, floor):
 
 
 def isolated_spikes(y, z, spike_mad=DEFAULT_SPIKE_MAD):
-    """Indices of points that stand out alone from their neighbours.
+    """Indices of points that stand out from their neighbours, alone or in pairs.
 
     Parameters
     ----------
@@ -381,16 +402,100 @@ def isolated_spikes(y, z, spike_mad=DEFAULT_SPIKE_MAD):
         count = (~np.isnan(left)).astype(int) + (~np.isnan(right)).astype(int)
         together = -sign * (np.nan_to_num(left) + np.nan_to_num(right)) >= 0.25 * count * np.abs(r)
         candidate = (np.abs(r) > spike_mad * sigma) & opposite & together
-        if not candidate.any():
+        singles = {int(i) + 1: float(r[i] ** 2) for i in np.flatnonzero(candidate)}
+        pairs = []
+        for score, pair in sorted(_spike_pairs(phi, sigma, spike_mad), key=lambda f: -f[0]):
+            rivals = [k for k in singles if min(abs(k - pair[0]), abs(k - pair[1])) <= 3]
+            # Near a change of curvature one spike and a step can pass for two spikes.
+            if all(_pair_beats_single(phi, pair, k, sigma, spike_mad) for k in rivals):
+                pairs.append(pair)
+                for k in rivals:
+                    del singles[k]
+        if not singles and not pairs:
             break
-        chosen = []
-        for i in np.flatnonzero(candidate)[np.argsort(-np.abs(r[candidate]), kind="stable")]:
-            if all(abs(i + 1 - c) > 3 for c in chosen):
-                chosen.append(_likeliest_spike(y[kept], z[kept], i + 1))
+        chosen, taken = [], []
+        for nodes in pairs + [(k,) for k in sorted(singles, key=lambda k: -singles[k])]:
+            if any(abs(a - b) <= 3 for a in nodes for b in taken):
+                continue
+            taken.extend(nodes)
+            if len(nodes) == 1:
+                nodes = (_likeliest_spike(y[kept], z[kept], nodes[0]),)
+            chosen.extend(nodes)
         nodes = np.array(sorted(set(chosen)))
         dropped.extend(kept[nodes].tolist())
         kept = np.delete(kept, nodes)
     return np.array(sorted(dropped), dtype=int), kept
+
+
+# A spike at node k adds h/ℓ·(1, −2, 1) to the turning angles at nodes k−1, k, k+1
+# (phi[k−2 : k+1]); rows: spikes at the 2nd, 3rd, 4th node of a five-angle window.
+_SPIKE_SHAPE = np.array([[1.0, -2.0, 1.0, 0.0, 0.0], [0.0, 1.0, -2.0, 1.0, 0.0], [0.0, 0.0, 1.0, -2.0, 1.0]])
+
+
+def _spike_pairs(phi, sigma, spike_mad):
+    """Two spikes next to each other or one node apart: [(explained squares, (node, node))].
+
+    On five consecutive turning angles (against the median of the three on
+    either side), the shapes of two spikes are fitted by least squares. A
+    pair is reported when each height is as significant as a single spike's
+    must be, the pair explains clearly more than any one spike there, and
+    what is left is noise — a change of curvature leaves a step, not noise.
+    """
+    n = phi.size
+    a = np.arange(3, n - 7)                                   # windows phi[a : a + 5]
+    if a.size == 0:
+        return []
+    ref = np.median(phi[a[:, None] + np.array([-3, -2, -1, 5, 6, 7])], axis=1)
+    e = phi[a[:, None] + np.arange(5)] - ref[:, None]         # (P, 5)
+    single = np.max((e @ _SPIKE_SHAPE.T) ** 2, axis=1) / 6.0
+    limit = (0.5 * spike_mad * sigma) ** 2
+    out = []
+    for second in (1, 2):
+        B = _SPIKE_SHAPE[[0, second]]                         # (2, 5)
+        heights = e @ B.T @ np.linalg.inv(B @ B.T)            # (P, 2)
+        explained = np.einsum("pi,pi->p", heights, e @ B.T)
+        rest = np.einsum("pi,pi->p", e, e) - explained
+        ok = ((np.min(heights ** 2, axis=1) > limit) & (explained - single > 4 * limit)
+              & (rest <= 3 * (1.5 * sigma) ** 2))
+        for k in np.flatnonzero(ok):
+            node = int(a[k]) + 2                              # row 0 bends phi[a .. a+2]: node a + 2
+            out.append((float(explained[k]), (node, node + second)))
+    return out
+
+
+def _spike_fit_error(e, nodes, first):
+    """Least squares error of the turning angles e (nodes first, first+1, …) by spikes at
+    ``nodes`` on a level with one step anywhere (a change of curvature), at its best place."""
+    n = e.size
+    shapes = []
+    for k in nodes:
+        col = np.zeros(n)
+        for d, v in ((-1, 1.0), (0, -2.0), (1, 1.0)):
+            if 0 <= k + d - first < n:
+                col[k + d - first] = v
+        shapes.append(col)
+    best = np.inf
+    for q in range(n + 1):
+        step = (np.arange(n) >= q).astype(float)
+        A = np.column_stack([np.ones(n)] + ([step] if 0 < q < n else []) + shapes)
+        coef, *_ = np.linalg.lstsq(A, e, rcond=None)
+        best = min(best, float(np.sum((e - A @ coef) ** 2)))
+    return best
+
+
+def _pair_beats_single(phi, pair, single, sigma, spike_mad):
+    """Whether two spikes explain the turning angles around them clearly better than one.
+
+    Both models get a level with one step anywhere in the window, so a
+    change of curvature next to one spike is not taken for a second spike;
+    the second must lower the squared error by more than (spike_mad·σ_φ)².
+    """
+    lo = max(1, min(pair[0], single) - 4)
+    hi = min(phi.size, max(pair[1], single) + 4)         # nodes lo … hi, phi[node − 1]
+    e = phi[lo - 1:hi]
+    one = _spike_fit_error(e, (single,), lo)
+    two = _spike_fit_error(e, pair, lo)
+    return one - two > (spike_mad * sigma) ** 2
 
 
 def _likeliest_spike(y, z, node):

@@ -308,6 +308,23 @@ def test_spikes_are_dropped_and_reported():
     assert np.all(np.hypot(*(found_points(seg) - truth)[1:-1].T) < 0.3e-3)
 
 
+@pytest.mark.parametrize("apart", [1, 2])
+@pytest.mark.parametrize("signs", [(1, 1), (1, -1)])
+def test_two_spikes_close_together_are_dropped(apart, signs):
+    # Side by side or one node apart they lack a single spike's signature, and
+    # left in place a raised pair is a valley 0.5 mm wide.
+    rng = np.random.default_rng(11)
+    y, z = ss.rail_head("60E1", 1 / 40)
+    z = z + 10e-6 * rng.standard_normal(z.size)
+    k = 60
+    z[k] += 0.2e-3 * signs[0]
+    z[k + apart] += 0.2e-3 * signs[1]
+    spikes, _ = isolated_spikes(y, z)
+    np.testing.assert_array_equal(spikes, [k, k + apart])
+    with pytest.raises(SegmentationError, match="do not support"):
+        segment_by_pattern(y, z, VALLEY)
+
+
 def test_ends_and_corners_are_never_spikes():
     y = np.linspace(0.0, 20e-3, 41)
     z = np.where(y < 10e-3, 0.0, 0.3 * (y - 10e-3))              # a kink, not a spike
