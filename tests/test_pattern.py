@@ -7,10 +7,13 @@ generator's noise-free breakpoints (``demo_switch_breakpoints.csv``); plain
 rail heads, which have no valley.
 """
 
+import ast
 import dataclasses
 import itertools
 import math
 import pathlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -164,7 +167,8 @@ def test_breakpoints_land_on_the_junctions_of_circular_arcs(first, arcs, theta0,
     orientation = np.sign(y[-1] - y[0])
     direction = -1 if reverse else 1
     pattern = tuple(int(orientation * direction * p) for p in signs)
-    seg = segment_by_pattern(y, z, pattern)
+    # force: an end arc the points cover only in part may turn less than min_turn
+    seg = segment_by_pattern(y, z, pattern, force=True)
     assert seg.orientation == orientation
     assert list(seg.segment_signs) == list(pattern)
     assert seg.spikes.size == 0
@@ -176,6 +180,7 @@ def test_breakpoints_land_on_the_junctions_of_circular_arcs(first, arcs, theta0,
     ends = np.zeros(len(arcs), bool)
     ends[[0, -1]] = True
     assert np.all(np.abs(seg.evidence - true_turn)[~ends] < 0.01)
+    assert not set(seg.weak) - {0, len(arcs) - 1}                # every arc turns >= 0.4 rad
     assert np.all((seg.evidence - true_turn)[ends] < 0.01)
     assert np.all((true_turn - seg.evidence)[ends] < 3 * chord_turn[ends] + 0.01)
 
@@ -407,3 +412,17 @@ def test_bad_options_are_refused():
         segment_by_pattern(y, z, (-1,), where=dict(sektion=1))
     # A threshold of 0 accepts any segment.
     assert segment_by_pattern(y, z, VALLEY, min_turn=0).weak.size == 0
+
+
+def test_a_core_module_numpy_scipy_and_errors_only():
+    source = pathlib.Path(ss.__file__).resolve().parent / "pattern.py"
+    imported = set()
+    for node in ast.walk(ast.parse(source.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            imported |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            imported.add("." * node.level + (node.module or ""))
+    assert imported <= {"__future__", "dataclasses", "math", "numbers", "numpy", "scipy", ".errors"}, imported
+    code = "import sys, switchsurf.pattern; print(sorted(m for m in ('matplotlib', 'ipywidgets') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
