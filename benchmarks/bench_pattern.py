@@ -36,7 +36,6 @@ import numpy as np
 
 import switchsurf as ss
 from _timing import best_interleaved, machine
-from switchsurf.io._table import read_table
 from switchsurf.pattern import DEFAULT_MIN_TURN, segment_by_pattern
 
 DATA = pathlib.Path(ss.__file__).resolve().parent / "data"
@@ -54,13 +53,9 @@ GOALS = {"10 um": (0.5, 1.0), "20 um": (0.75, 1.5), "10 um + spikes": (0.5, 1.0)
 
 
 def demo_truth():
-    """[(section, (4, 2) breakpoints (y, z) in m)] of the demo switch, noise-free."""
-    sections = ss.read_profiles(DATA / "demo_switch.csv")
-    table = read_table(DATA / "demo_switch_breakpoints.csv", fmt="breakpoints", versions={1},
-                       columns={"section": "text", "y": "length", "z": "length"})
-    ids = table.columns["section"].astype(int)
-    pts = np.stack([table.columns["y"], table.columns["z"]], axis=1)
-    return [(sec, pts[ids == sec.label]) for sec in sections]
+    """[(section, (4, 2) noise-free breakpoints (y, z) in m)] of the demo switch."""
+    truth = ss.demo.load_true_breakpoints()
+    return [(sec, truth[sec.label].points) for sec in ss.read_profiles(DATA / "demo_switch.csv")]
 
 
 def corrupt(y, z, truth, rng, noise, spikes, gap):

@@ -91,7 +91,7 @@ import sys
 
 import numpy as np
 
-from switchsurf.io._table import write_table
+from switchsurf.io.breakpoints import Breakpoints, write_breakpoints
 from switchsurf.io.profiles import write_profiles
 from switchsurf.profile import ProfileSection
 from switchsurf.railhead import head_arcs, rail_head
@@ -444,20 +444,21 @@ def build(noise=0.0, seed=0):
     return switch, incoming, outgoing
 
 
-def breakpoint_rows(switch):
-    """Rows (section, S, k, y, z, junction) of the breakpoints file, y and z in m.
+def true_breakpoint_sets(switch):
+    """The :class:`~switchsurf.io.breakpoints.Breakpoints` of every section, y and z in m.
 
     ``switch`` are the noise-free demo sections (their end nodes are the
     breakpoints k = 0 and 3); the interior ones come from
     :func:`true_breakpoints`, rounded to 0.1 µm like the nodes.
     """
-    rows = []
+    out = []
     for sec in switch:
         ends = [((sec.y[0], sec.z[0]), "first node"), ((sec.y[-1], sec.z[-1]), "last node")]
         inner = [(tuple(_rounded(p)), what) for p, what in true_breakpoints(sec.S)]
-        for k, ((y, z), what) in enumerate([ends[0]] + inner + [ends[1]]):
-            rows.append((sec.label, sec.S, k, float(y), float(z), what))
-    return rows
+        pts = [ends[0]] + inner + [ends[1]]
+        out.append(Breakpoints(sec.label, sec.S, np.array([float(p[0]) for p, _ in pts]),
+                               np.array([float(p[1]) for p, _ in pts]), tuple(w for _, w in pts)))
+    return out
 
 
 def main(argv=None):
@@ -476,10 +477,8 @@ def main(argv=None):
                              ("demo_outgoing.csv", outgoing, "outgoing profile: the blade at full height, 1:40")):
         write_profiles(args.out / name, secs, units=units, comments=[what] + note)
     clean = switch if args.noise == 0 else build()[0]
-    write_table(args.out / BREAKPOINTS, fmt="breakpoints", version=1, directives={"curve": "right"},
-                header=["section", "S", "k", "y", "z", "junction"], units=units,
-                rows=breakpoint_rows(clean),
-                comments=["noise-free breakpoints of demo_switch.csv: where the curvature of the exact "
+    write_breakpoints(args.out / BREAKPOINTS, true_breakpoint_sets(clean), curve="right", units=units,
+                      comments=["noise-free breakpoints of demo_switch.csv: where the curvature of the exact "
                           "profile changes sign (pattern -1 +1 -1)",
                           "k = 0 ... 3 in increasing y; 0 and 3 are the first and last node; a straight "
                           "piece between opposite curvatures is split at its middle",

@@ -51,12 +51,16 @@ import numpy as np
 from .errors import DomainError, ProfileError, SegmentationError
 from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, Segmentation, segment_name,
                        segment_profile)
+from .pattern import DEFAULT_MIN_TURN, segment_by_pattern
 from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
-__all__ = ["ProfileSection", "CURVES", "gcv_lam"]
+__all__ = ["ProfileSection", "CURVES", "SEGMENTATIONS", "gcv_lam"]
 
 #: Track curves a section may belong to.
 CURVES = ("left", "right")
+
+#: Rules that find a section's segments.
+SEGMENTATIONS = ("sign", "pattern")
 
 
 def _readonly(a):
@@ -92,11 +96,30 @@ class ProfileSection:
     breakpoints : array_like, optional
         Explicit breakpoints (m), increasing: either only the interior ones or
         the full array with ``y[0]`` and ``y[-1]``. Overrides the z'' rule.
+    segmentation : {"sign", "pattern"}
+        How the segments are found. ``"sign"`` (default): the thesis's rule,
+        at the sign changes of z'' with the suppression of ``min_width`` and
+        ``curvature_threshold`` (:mod:`switchsurf.segments`). ``"pattern"``:
+        the segments a prescribed sign pattern asks for, fitted to the
+        tangent angle of the nodes (:mod:`switchsurf.pattern`) — for measured
+        profiles, whose noise makes z'' change sign at almost every node.
     min_width : float
-        Narrowest run of one sign of z'' kept as a segment (m).
+        Narrowest run of one sign of z'' kept as a segment (m; ``"sign"``).
     curvature_threshold : float
-        Smallest peak |κ| (1/m) of a run kept as a segment. See
+        Smallest peak |κ| (1/m) of a run kept as a segment (``"sign"``). See
         :mod:`switchsurf.segments` for both.
+    pattern : sequence of {-1, +1}, optional
+        ``"pattern"``: the sign of z'' on each segment, in segment order (from
+        the gauge side, as the segments are numbered); default the thesis's
+        (−1, +1, −1).
+    min_turn : float, optional
+        ``"pattern"``: the least turn of the tangent (rad) that supports a
+        segment (default :data:`switchsurf.pattern.DEFAULT_MIN_TURN`, 0.3);
+        a section whose data turn less across a segment of the pattern is
+        refused with a :class:`SegmentationError` naming the segment.
+    force : bool
+        ``"pattern"``: keep the fit even where the data do not support a
+        segment (its ``evidence`` says how little they do).
     label : int or str, optional
         Name of the section in messages (the section id of a file).
     source : str, optional
@@ -134,8 +157,9 @@ class ProfileSection:
     """
 
     def __init__(self, S, y, z, spline="cubic", *, curve=None, lam=None, end_slopes=None,
-                 breakpoints=None, min_width=DEFAULT_MIN_WIDTH,
-                 curvature_threshold=DEFAULT_CURVATURE_THRESHOLD, label=None, source=None):
+                 breakpoints=None, segmentation="sign", min_width=DEFAULT_MIN_WIDTH,
+                 curvature_threshold=DEFAULT_CURVATURE_THRESHOLD, pattern=None, min_turn=None, force=False,
+                 label=None, source=None):
         self.label = label
         self.source = source
         where = dict(section=label, S=None)
@@ -205,6 +229,16 @@ class ProfileSection:
         self.lam = lam
         self.pp = make_spline(y, z, spline, lam=lam, end_slopes=end_slopes, error=error)
         self._given_breakpoints = None if breakpoints is None else self._check_breakpoints(breakpoints)
+        if segmentation not in SEGMENTATIONS:
+            raise ProfileError(f"unknown segmentation {segmentation!r}", **where,
+                               fix="use 'sign' (the thesis's z'' rule) or 'pattern' (for measured, noisy profiles)")
+        if segmentation == "sign" and (pattern is not None or min_turn is not None or force):
+            raise ProfileError("pattern, min_turn and force apply only to segmentation='pattern'", **where,
+                               fix="drop them, or choose segmentation='pattern'")
+        self.segmentation_rule = segmentation
+        self.pattern = None if segmentation == "sign" else tuple(int(p) for p in (pattern or (-1, 1, -1)))
+        self.min_turn = None if segmentation == "sign" else (DEFAULT_MIN_TURN if min_turn is None else min_turn)
+        self.force = bool(force)
 
     # -- construction helpers -------------------------------------------------
 
@@ -232,7 +266,10 @@ class ProfileSection:
         ``S``, ``y``, ``z``, ``spline`` and every keyword option may be given;
         the rest are taken from this section.
         """
+        pattern_rule = self.segmentation_rule == "pattern"
         args = dict(S=self.S, y=self.y, z=self.z, spline=self.spline, curve=self.curve,
+                    segmentation=self.segmentation_rule, pattern=self.pattern if pattern_rule else None,
+                    min_turn=self.min_turn if pattern_rule else None, force=self.force,
                     lam=self.lam, end_slopes=self.end_slopes, breakpoints=self._given_breakpoints,
                     min_width=self.min_width, curvature_threshold=self.curvature_threshold,
                     label=self.label, source=self.source)
@@ -242,6 +279,8 @@ class ProfileSection:
                 args["lam"] = None
             if changes["spline"] != "cubic-clamped":
                 args["end_slopes"] = None
+        if changes.get("segmentation") == "sign":
+            args.update(pattern=None, min_turn=None, force=False)     # the pattern rule's options go with it
         args.update(changes)
         return ProfileSection(**args)
 
@@ -302,11 +341,20 @@ class ProfileSection:
 
     @functools.cached_property
     def segmentation(self):
-        """The :class:`~switchsurf.segments.Segmentation` of this section (thesis ch. 2.5)."""
+        """The :class:`~switchsurf.segments.Segmentation` of this section (thesis ch. 2.5).
+
+        Breakpoints increasing in y and the sign of z'' on each interval, by
+        the rule chosen (``segmentation=``), or as given (``breakpoints=``).
+        """
         if self._given_breakpoints is not None:
             b = self._given_breakpoints
             signs = np.sign(self.pp(b[1:], 1) - self.pp(b[:-1], 1)).astype(int)
             return Segmentation(b, signs, np.array([]))
+        if self.segmentation_rule == "pattern":
+            fit = self.pattern_fit
+            b = fit.breakpoints_y.copy()
+            b[0], b[-1] = self.y[0], self.y[-1]
+            return Segmentation(b, fit.segment_signs.copy(), np.array([]))
         seg = segment_profile(self.pp, self.y[0], self.y[-1], min_width=self.min_width,
                               curvature_threshold=self.curvature_threshold)
         if np.all(seg.signs == 0):
@@ -315,6 +363,50 @@ class ProfileSection:
                 "sign changes to divide it by", **self._where,
                 fix="give breakpoints= explicitly, or use a curved spline kind such as 'cubic'")
         return seg
+
+    @functools.cached_property
+    def pattern_fit(self):
+        """The :class:`~switchsurf.pattern.PatternSegmentation` of ``segmentation="pattern"`` (in
+        increasing y), with the evidence of every segment and the spikes dropped; None otherwise."""
+        if self.segmentation_rule != "pattern" or self._given_breakpoints is not None:
+            return None
+        right = self.curve == "right"
+        in_y = self.pattern[::-1] if right else self.pattern
+        fit = segment_by_pattern(self.y, self.z, in_y, min_turn=self.min_turn, force=True,
+                                 where={k: v for k, v in self._where.items() if v is not None})
+        weak = [fit.n_segments - 1 - i if right else i for i in fit.weak]     # in segment order
+        if weak and not self.force:
+            b = fit.breakpoints_y
+            listed = "; ".join(
+                f"segment {segment_name(j)} (z'' {'<' if self.pattern[j] < 0 else '>'} 0, y = "
+                f"{1000 * b[m]:.4g} .. {1000 * b[m + 1]:.4g} mm) turns the tangent by only "
+                f"{fit.evidence[m]:.3f} rad" for j in sorted(weak) for m in [fit.n_segments - 1 - j if right else j])
+            raise SegmentationError(
+                f"the data do not support the pattern {self.pattern}: {listed}, below min_turn = "
+                f"{self.min_turn:g} rad", **self._where,
+                fix="pass force=True to keep the fit anyway, or ask for a pattern without that segment "
+                    "(a plain rail head is one crown: pattern=(-1,))")
+        return fit
+
+    @property
+    def evidence(self):
+        """Turn of the tangent angle across each segment (rad), in segment order; shape (m,).
+
+        For ``segmentation="pattern"`` that of the fit (:attr:`pattern_fit`);
+        otherwise |Δ atan z'| of the spline across the segment. A real switch
+        valley turns 0.8–1.8 rad, a crown more; under 0.3 rad is no segment.
+        """
+        if self.pattern_fit is not None:
+            ev = self.pattern_fit.evidence
+        else:
+            b = self.breakpoints
+            ev = np.abs(np.diff(np.arctan(self.pp(b, 1))))
+        return ev[::-1].copy() if self.curve == "right" else ev.copy()
+
+    @property
+    def spikes(self):
+        """Indices of the nodes the pattern rule dropped as isolated spikes (none for the sign rule)."""
+        return np.array([], dtype=int) if self.pattern_fit is None else self.pattern_fit.spikes.copy()
 
     @property
     def breakpoints(self):

@@ -364,8 +364,9 @@ def check_segment_counts(sections, expected=None):
     raise SegmentationError(
         f"{len(bad)} of {len(sections)} sections do not split into {want} segments:\n  "
         + "\n  ".join(lines),
-        fix="smooth noisy sections (spline='smoothing'), raise min_width or curvature_threshold, "
-            "or give those sections explicit breakpoints",
+        fix="for measured, noisy profiles use segmentation='pattern' (it fits the pattern (-1, +1, -1) "
+            "itself and says where the data do not support it); otherwise raise min_width or "
+            "curvature_threshold, or give those sections explicit breakpoints",
     )
 
 

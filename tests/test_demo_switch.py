@@ -12,7 +12,6 @@ from scipy import interpolate
 
 import switchsurf as ss
 from switchsurf import check_segment_counts, rail_head, read_profiles
-from switchsurf.io._table import read_table
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DATA = ROOT / "switchsurf" / "data"
@@ -162,17 +161,7 @@ def _generator():
 
 def read_truth():
     """{section id: (S, (4, 2) array of breakpoints (y, z) in m, list of junction texts)}."""
-    table = read_table(DATA / "demo_switch_breakpoints.csv", fmt="breakpoints", versions={1},
-                       columns={"section": "text", "S": "length", "k": "text", "y": "length",
-                                "z": "length", "junction": "text"})
-    c = table.columns
-    out = {}
-    for sid, S, k, y, z, what in zip(c["section"], c["S"], c["k"], c["y"], c["z"], c["junction"]):
-        _, pts, names = out.setdefault(int(sid), (S, [], []))
-        assert int(k) == len(pts)
-        pts.append((y, z))
-        names.append(what)
-    return {sid: (S, np.array(pts), names) for sid, (S, pts, names) in out.items()}
+    return {sid: (b.S, b.points, list(b.junctions)) for sid, b in ss.demo.load_true_breakpoints().items()}
 
 
 def test_breakpoints_file_names_every_section_and_its_ends(sections):

@@ -22,7 +22,6 @@ from hypothesis import strategies as st
 
 import switchsurf as ss
 from switchsurf.errors import ProfileError, SegmentationError
-from switchsurf.io._table import read_table
 from switchsurf.pattern import (DEFAULT_MIN_TURN, chord_angles, isolated_spikes, monotone_interval_costs,
                                 segment_by_pattern)
 
@@ -85,11 +84,8 @@ def arc_chain(curvatures, lengths, theta0=0.0, spacing=0.5e-3, offset=0.0):
 
 def demo_truth():
     """[(section, (4, 2) noise-free breakpoints (y, z) in m)] of the demo switch."""
-    table = read_table(DATA / "demo_switch_breakpoints.csv", fmt="breakpoints", versions={1},
-                       columns={"section": "text", "y": "length", "z": "length"})
-    ids = table.columns["section"].astype(int)
-    pts = np.stack([table.columns["y"], table.columns["z"]], axis=1)
-    return [(sec, pts[ids == sec.label]) for sec in ss.read_profiles(DATA / "demo_switch.csv")]
+    truth = ss.demo.load_true_breakpoints()
+    return [(sec, truth[sec.label].points) for sec in ss.read_profiles(DATA / "demo_switch.csv")]
 
 
 def found_points(seg):

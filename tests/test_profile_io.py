@@ -193,3 +193,22 @@ def test_wrong_header(tmp_path):
     with pytest.raises(DataFormatError) as info:
         read_profiles(path)
     check(info, path, 1, "not a switchsurf-profiles header", "# switchsurf-profiles v1")
+
+
+def test_breakpoint_files_round_trip_and_name_their_faults(tmp_path):
+    from switchsurf.io.breakpoints import Breakpoints, read_breakpoints, write_breakpoints
+
+    b = [Breakpoints(1, 3.0, np.array([-0.041, 0.0299, 0.0318, 0.0356]), np.array([-0.013, -0.011, -0.013, -0.021]),
+                     ("first node", "a | b", "b | c", "last node")),
+         Breakpoints(2, 4.0, np.array([-0.0415, 0.0356]), np.array([-0.0134, -0.0212]), ("first node", "last node"))]
+    write_breakpoints(tmp_path / "b.csv", b, curve="right")
+    back = read_breakpoints(tmp_path / "b.csv")
+    assert list(back) == [1, 2]
+    for a in b:
+        np.testing.assert_array_equal(back[a.section].y, a.y)
+        np.testing.assert_array_equal(back[a.section].z, a.z)
+        assert back[a.section].junctions == a.junctions and back[a.section].S == a.S
+    text = (tmp_path / "b.csv").read_text().splitlines()
+    (tmp_path / "bad.csv").write_text("\n".join(text[:6] + [text[7], text[6]] + text[8:]) + "\n")
+    with pytest.raises(DataFormatError, match=r"bad.csv:7.*out of place.*sort the rows"):
+        read_breakpoints(tmp_path / "bad.csv")

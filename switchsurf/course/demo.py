@@ -14,7 +14,7 @@ import numpy as np
 from ..segments import segment_name
 
 __all__ = ["TOE", "load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
-           "contact_path",
+           "contact_path", "load_true_breakpoints",
            "track_summary", "run"]
 
 
@@ -58,6 +58,14 @@ def load_end_profiles(spline="cubic"):
 
     return tuple(read_profiles(pathlib.Path(str(_data(n))), spline=spline)[0]
                  for n in ("demo_incoming.csv", "demo_outgoing.csv"))
+
+
+def load_true_breakpoints():
+    """{section id: :class:`~switchsurf.io.breakpoints.Breakpoints`}: the noise-free breakpoints
+    of the demo sections, from the generator's closed-form geometry (the truth for segmentations)."""
+    from ..io.breakpoints import read_breakpoints
+
+    return read_breakpoints(pathlib.Path(str(_data("demo_switch_breakpoints.csv"))))
 
 
 def load(spline="cubic", **options):

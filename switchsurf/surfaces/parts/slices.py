@@ -34,6 +34,19 @@ __all__ = ["SliceSet"]
 _MIN_PART = 1e-6  # m, shortest part
 
 
+def _arc_length_at(pts, q):
+    """Arc length along the polyline ``pts`` (n, 2) of its nearest point to each of ``q`` (k, 2)."""
+    a, d = pts[:-1], np.diff(pts, axis=0)
+    L2 = np.maximum(np.sum(d * d, axis=1), 1e-300)
+    s0 = np.concatenate([[0.0], np.cumsum(np.sqrt(L2))])[:-1]
+    u = np.clip(np.einsum("kni,ni->kn", q[:, None, :] - a[None], d) / L2, 0.0, 1.0)
+    dist = np.sum((a[None] + u[..., None] * d[None] - q[:, None, :]) ** 2, axis=-1)
+    i = np.argmin(dist, axis=1)
+    out = s0[i] + u[np.arange(q.shape[0]), i] * np.sqrt(L2[i])
+    out[0], out[-1] = 0.0, s0[-1] + np.sqrt(L2[-1])       # the ends are the slice's ends
+    return out
+
+
 def _section_points(sec, side):
     """A section's nodes as slice points, from the track-centre side, with its breakpoints added.
 
@@ -341,6 +354,42 @@ class SliceSet:
             features.append(f)
         return cls.from_arrays(S, profiles, np.array(features), side=side,
                                plain_ends=(ends[0] is not None, ends[1] is not None))
+
+    def segmented(self, pattern=(-1, 1, -1), *, min_turn=None, force=False):
+        """A new set whose features split every slice by a curvature-sign pattern.
+
+        For measured slices that come without feature positions: on each
+        slice, :func:`switchsurf.pattern.segment_by_pattern` fits the parts
+        the pattern asks for — in point order, from the track-centre side, as
+        parts are numbered — to the tangent angle of its points, noise and
+        vertical faces included, and the segment ends become the features.
+        Every slice gets every part; features already there are replaced.
+
+        Parameters
+        ----------
+        pattern : sequence of {-1, +1}
+            Sign of the curvature on each part (z'' as for a graph z(y): −1 a
+            crown, +1 a valley); default the thesis's (−1, +1, −1).
+        min_turn : float, optional
+            Least turn of the tangent (rad) that supports a part (default
+            :data:`switchsurf.pattern.DEFAULT_MIN_TURN`).
+        force : bool
+            Keep fits the data do not support.
+
+        Raises
+        ------
+        SegmentationError
+            Naming the slice, its S and the part whose data turn too little.
+        """
+        from ...pattern import DEFAULT_MIN_TURN, segment_by_pattern
+
+        features = []
+        for k, pts in enumerate(self.profiles):
+            fit = segment_by_pattern(pts[:, 0], pts[:, 1], pattern,
+                                     min_turn=DEFAULT_MIN_TURN if min_turn is None else min_turn, force=force,
+                                     where=dict(section=k, S=float(self.S[k])))
+            features.append(_arc_length_at(pts, np.stack([fit.breakpoints_y, fit.breakpoints_z], axis=1)))
+        return replace(self, features=np.array(features), feature_lines=())
 
     def subset(self, indices):
         """A new set with the slices ``indices`` (increasing), features and all."""

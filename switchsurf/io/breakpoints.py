@@ -1,0 +1,100 @@
+"""Native breakpoint files: ``switchsurf-breakpoints v1``, the segment ends of sections.
+
+One row per breakpoint, columns ``section,S,k,y,z,junction``: for every
+section (an integer id, as in its profile file) at S, the breakpoints
+k = 0 … m in increasing y, ends included, and a free-text ``junction``
+saying what meets there::
+
+    # switchsurf-breakpoints v1
+    # curve: right
+    # units: S=m, y=mm, z=mm
+    section,S,k,y,z,junction
+    1,3.0,0,-41.345,-13.3832,first node
+    1,3.0,1,29.8905,-11.1828,stock rail gauge-side R13 | probe arc
+    ...
+
+The demo ships one (``demo_switch_breakpoints.csv``): the noise-free
+breakpoints of its sections, from the generator's closed-form geometry — the
+truth that segmentations of noisy variants are measured against.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import DataFormatError
+from ._table import read_table, write_table
+
+__all__ = ["Breakpoints", "read_breakpoints", "write_breakpoints"]
+
+FORMAT, VERSION = "breakpoints", 1
+COLUMNS = {"section": "text", "S": "length", "k": "text", "y": "length", "z": "length", "junction": "text"}
+
+
+@dataclass(frozen=True)
+class Breakpoints:
+    """The breakpoints of one section.
+
+    Attributes
+    ----------
+    section : int
+        The section's id.
+    S : float
+        Its position (m).
+    y, z : ndarray, shape (m + 1,)
+        The breakpoints (m), increasing in y, ends included.
+    junctions : tuple of str
+        What meets at each.
+    """
+
+    section: int
+    S: float
+    y: np.ndarray
+    z: np.ndarray
+    junctions: tuple
+
+    @property
+    def points(self):
+        """(y, z) of the breakpoints, shape (m + 1, 2), m."""
+        return np.stack([self.y, self.z], axis=1)
+
+
+def read_breakpoints(path):
+    """Read a breakpoint file: {section id: :class:`Breakpoints`}, in file order.
+
+    Raises
+    ------
+    DataFormatError
+        What :func:`switchsurf.io._table.read_table` refuses; a section whose
+        rows are not consecutive or whose k do not count 0, 1, … (naming the line).
+    """
+    table = read_table(path, fmt=FORMAT, versions={VERSION}, columns=COLUMNS)
+    c = table.columns
+    rows = {}
+    for n, (sid, S, k, y, z, what) in enumerate(zip(c["section"], c["S"], c["k"], c["y"], c["z"], c["junction"])):
+        try:
+            sid, k = int(sid), int(k)
+        except ValueError:
+            raise DataFormatError(f"section {sid!r} and k {k!r} must be integers", file=path,
+                                  line=table.lines[n]) from None
+        entry = rows.setdefault(sid, (S, [], [], [], table.lines[n]))
+        if k != len(entry[1]) or S != entry[0] or (rows and list(rows)[-1] != sid):
+            raise DataFormatError(f"row k = {k} of section {sid} at S = {S} m is out of place: the rows of a "
+                                  "section are consecutive, share its S and count k = 0, 1, ...",
+                                  file=path, line=table.lines[n], fix="sort the rows by section, then k")
+        entry[1].append(y)
+        entry[2].append(z)
+        entry[3].append(what)
+    return {sid: Breakpoints(sid, float(S), np.array(y), np.array(z), tuple(w)) for sid, (S, y, z, w, _) in
+            rows.items()}
+
+
+def write_breakpoints(path, breakpoints, *, curve, units=None, comments=()):
+    """Write {section id: :class:`Breakpoints`} (or an iterable of them) as a breakpoint file."""
+    items = breakpoints.values() if isinstance(breakpoints, dict) else breakpoints
+    rows = [(str(b.section), b.S, str(k), y, z, what) for b in items
+            for k, (y, z, what) in enumerate(zip(b.y, b.z, b.junctions))]
+    write_table(path, fmt=FORMAT, version=VERSION, directives={"curve": curve}, header=list(COLUMNS),
+                units=units or {"S": "m", "y": "mm", "z": "mm"}, rows=rows, comments=comments)
