@@ -10,7 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["SMOOTHING_LAM", "demo_switch", "demo_surface", "profile_overshoot", "noisy_section", "with_kind",
+__all__ = ["SMOOTHING_LAM", "demo_switch", "demo_surface", "profile_overshoot", "noisy_section",
+           "compare_segmentations", "with_kind",
            "normal_angle", "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
            "format_choice_row", "CHOICE_HEADER", "GapFunction", "gap_function", "contact_transfers",
            "transfer_position"]
@@ -122,6 +123,46 @@ def noisy_section(section, noise=0.0, seed=0, **options):
     if "spline" not in keep:
         keep["spline"] = section.spline
     return ProfileSection(section.S, section.y, z, **keep)
+
+
+def compare_segmentations(section, truth, noise=0.0, seed=0):
+    """Both segmentation rules on one section with seeded noise, against the true breakpoints.
+
+    Parameters
+    ----------
+    section : ProfileSection
+        A noise-free section.
+    truth : Breakpoints
+        Its true breakpoints (``demo.load_true_breakpoints()[section.label]``).
+    noise : float
+        Standard deviation of Gaussian noise added to z (m).
+    seed : int
+
+    Returns
+    -------
+    dict
+        ``sign`` and ``pattern``: the noisy ProfileSection of each rule (the
+        thesis's sign rule with its default suppression, and the pattern
+        rule); ``n_sign``, ``n_pattern``: their segment counts; ``error``
+        (m): the pattern rule's largest breakpoint error against the truth
+        (in y; NaN when it refuses); ``error_sign`` (m), the sign rule's when
+        it gives the pattern's count, else NaN; ``evidence`` (rad, segment
+        order) and ``spikes`` of the pattern rule.
+    """
+    from ..errors import SegmentationError
+
+    sign = noisy_section(section, noise, seed)
+    pattern = sign.replace(segmentation="pattern")
+    out = {"sign": sign, "pattern": pattern, "n_sign": sign.n_segments}
+    try:
+        out["n_pattern"] = pattern.n_segments
+        out["error"] = float(np.abs(pattern.breakpoints - truth.y).max())
+        out["evidence"], out["spikes"] = pattern.evidence, pattern.spikes
+    except SegmentationError as exc:
+        out.update(n_pattern=0, error=np.nan, evidence=None, spikes=None, refused=str(exc))
+    same = sign.n_segments == truth.y.size - 1
+    out["error_sign"] = float(np.abs(sign.breakpoints - truth.y).max()) if same else np.nan
+    return out
 
 
 def with_kind(sections, kind, lam=None):

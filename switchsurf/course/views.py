@@ -15,7 +15,8 @@ from ..segments import segment_name
 from .analysis import (CHOICE_HEADER, format_choice_row, noisy_section, profile_overshoot,
                        spline_choice_numbers, with_kind)
 
-__all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_node_interpolation",
+__all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_segmentation_rules",
+           "show_node_interpolation",
            "show_surface", "show_spline_choice", "show_crossing_section", "show_contact"]
 
 
@@ -267,6 +268,73 @@ def show_segments(sections, section=4, noise_um=0.0, min_width_mm=1.0, curvature
     _render(fig)
     return {"raw_sign_changes": raw, "breakpoints": bp, "n_segments": m, "signs": signs,
             "section": sec, "figure": fig}
+
+
+def show_segmentation_rules(sections, truth, section=4, noise_um=10.0, seed=0):
+    """One section with measurement noise, segmented by the thesis's rule and by the pattern rule.
+
+    Prints each rule's number of segments and the pattern rule's breakpoint
+    error against the noise-free truth; draws the noisy profile with both
+    rules' breakpoints (top) and its tangent angle θ(s) with the pattern
+    rule's piecewise-monotone fit (bottom).
+
+    Parameters
+    ----------
+    sections : sequence of ProfileSection
+    truth : dict of int -> Breakpoints
+        ``demo.load_true_breakpoints()``.
+    section : int
+        Index into ``sections``.
+    noise_um : float
+        Standard deviation of the Gaussian noise in z (µm), seeded.
+    seed : int
+
+    Returns
+    -------
+    dict
+        That of :func:`~switchsurf.course.analysis.compare_segmentations`, with ``figure``.
+    """
+    import matplotlib.pyplot as plt
+
+    from .analysis import compare_segmentations
+
+    base = sections[int(section)]
+    res = compare_segmentations(base, truth[base.label], noise_um * 1e-6, seed)
+    sign, pattern = res["sign"], res["pattern"]
+    print(f"section {base.label} at S = {base.S:g} m, {noise_um:.1f} µm noise: "
+          f"the sign rule gives {res['n_sign']} segments, the pattern rule {res['n_pattern']}")
+    if res["n_pattern"]:
+        print("pattern rule: breakpoints (mm)", _mm(pattern.breakpoints, 3), "| largest error against the "
+              f"truth {1000 * res['error']:.3f} mm | evidence (rad)", np.round(res["evidence"], 3),
+              f"| spikes dropped {res['spikes'].size}")
+    else:
+        print("pattern rule:", res["refused"])
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 6.2), layout="constrained")
+    top.plot(1000 * sign.y, 1000 * np.asarray(sign.z), ".", color="0.55", ms=2, label="noisy nodes")
+    for b in sign.breakpoints[1:-1]:
+        top.axvline(1000 * b, color="tab:orange", lw=0.6, alpha=0.6)
+    top.plot([], [], color="tab:orange", lw=0.8, label=f"sign rule: {res['n_sign']} segments")
+    if res["n_pattern"]:
+        for b in pattern.breakpoints[1:-1]:
+            top.axvline(1000 * b, color="tab:blue", lw=2)
+        top.plot([], [], color="tab:blue", lw=2, label="pattern rule: I, II, III")
+    top.plot(1000 * truth[base.label].y[1:-1], 1000 * truth[base.label].z[1:-1], "k+", ms=12, mew=2,
+             label="true breakpoints")
+    top.set(xlabel="y (mm)", ylabel="z (mm)", title=f"S = {base.S:g} m with {noise_um:.1f} µm of noise")
+    top.legend(fontsize="small", loc="lower center")
+    fit = pattern.pattern_fit if res["n_pattern"] else None
+    if fit is not None:
+        s_mid = np.concatenate([[0.0], np.cumsum(fit.chord_length)])
+        s_mid = 0.5 * (s_mid[1:] + s_mid[:-1])
+        bottom.plot(1000 * s_mid, fit.theta, ".", color="0.6", ms=2, label="θ of every chord")
+        bottom.plot(1000 * s_mid, fit.theta_fit, color="tab:blue", lw=1.5, label="monotone pieces (the fit)")
+        for sb in fit.breakpoints_s[1:-1]:
+            bottom.axvline(1000 * sb, color="tab:blue", lw=0.8, ls="--")
+        bottom.set(xlabel="s (mm, along the profile)", ylabel="θ (rad)",
+                   title="tangent angle: decreasing on a crown, increasing in the valley")
+        bottom.legend(fontsize="small")
+    _render(fig)
+    return res | {"figure": fig}
 
 
 def show_node_interpolation(surface, segment=0, t=0.5, S=12.0, samples=300):

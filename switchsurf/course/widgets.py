@@ -20,11 +20,11 @@ import numpy as np
 
 from ..segments import segment_name
 from .views import (show_contact, show_crossing_section, show_node_interpolation, show_profile, show_rotation,
-                    show_segments, show_spline_choice, show_surface, show_track_frame)
+                    show_segmentation_rules, show_segments, show_spline_choice, show_surface, show_track_frame)
 
 __all__ = ["Interactive", "WidgetCallbackError", "slider", "int_slider", "dropdown", "rotation_widget",
-           "track_widget", "profile_widget", "segments_widget", "node_interpolation_widget", "surface_widget",
-           "spline_choice_widget", "crossing_widget", "contact_widget", "ProgressBar", "progress_bar"]
+           "track_widget", "profile_widget", "segments_widget", "segmentation_rules_widget",
+           "node_interpolation_widget", "surface_widget", "spline_choice_widget", "crossing_widget", "contact_widget", "ProgressBar", "progress_bar"]
 
 
 class WidgetCallbackError(RuntimeError):
@@ -272,6 +272,18 @@ def segments_widget(sections, section=4, noise_um=0.0, min_width_mm=1.0, curvatu
         lam=_fixed(1e-8),
         seed=_fixed(0),
         samples=_fixed(3000),
+    )
+
+
+def segmentation_rules_widget(sections, truth, section=4, noise_um=10.0):
+    """Controls for the section and the noise (0–20 µm): the sign rule against the pattern rule."""
+    return Interactive(
+        show_segmentation_rules,
+        sections=_fixed(list(sections)),
+        truth=_fixed(truth),
+        section=int_slider(section, 0, len(sections) - 1, "section"),
+        noise_um=slider(noise_um, 0.0, 20.0, 0.5, "noise (µm)", ".1f"),
+        seed=_fixed(0),
     )
 
 
