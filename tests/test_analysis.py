@@ -63,3 +63,17 @@ def test_longitudinal_excursion_against_dense_sampling():
         assert analysis.longitudinal_excursion(surf, v, 5) == pytest.approx(brute, rel=1e-4, abs=1e-15)
     assert analysis.longitudinal_excursion(published, v, 5) > 0.08    # tens of millimetres
     assert analysis.longitudinal_excursion(adaptive, v, 5) == 0.0      # PCHIP slopes at a sparse interval
+
+
+def test_compare_segmentations_holds_both_rules_against_the_truth():
+    track, sections = ss.demo.load()
+    truth = ss.demo.load_true_breakpoints()
+    sec = sections[4]
+    res = analysis.compare_segmentations(sec, truth[sec.label], 10e-6, seed=3)
+    z = np.asarray(sec.z) + 10e-6 * np.random.default_rng(3).standard_normal(sec.y.size)
+    direct = ss.ProfileSection(sec.S, sec.y, z, curve="right", segmentation="pattern")
+    np.testing.assert_array_equal(res["pattern"].breakpoints, direct.breakpoints)
+    assert res["n_pattern"] == 3 and res["n_sign"] > 3 and np.isnan(res["error_sign"])
+    assert res["error"] == pytest.approx(np.abs(direct.breakpoints - truth[sec.label].y).max())
+    clean = analysis.compare_segmentations(sec, truth[sec.label])
+    assert clean["n_sign"] == 3 and clean["error_sign"] < 0.2e-3 and clean["error"] < 0.1e-3

@@ -356,3 +356,16 @@ def test_progress_bar_updates_its_widget(complete_switch, s1002):
     ss.contact_scan(complete_switch, s1002, np.linspace(1.0, 28.0, 40), 0.0, progress=again)
     assert again.bar.value == again.bar.max == 40 and again.calls == 3
     assert "application/vnd.jupyter.widget-view+json" in again._repr_mimebundle_()
+
+
+def test_segmentation_rules_widget_follows_the_noise(demo_switch):
+    _, sections = demo_switch
+    truth = ss.demo.load_true_breakpoints()
+    w = widgets.segmentation_rules_widget(sections, truth)
+    assert w.controls["noise_um"].continuous_update is False
+    res = w.set(noise_um=20.0, section=2)
+    sec = sections[2]
+    z = np.asarray(sec.z) + 20e-6 * np.random.default_rng(0).standard_normal(sec.y.size)
+    direct = ss.ProfileSection(sec.S, sec.y, z, curve="right", segmentation="pattern")
+    np.testing.assert_array_equal(res["pattern"].breakpoints, direct.breakpoints)
+    assert f"the pattern rule {res['n_pattern']}" in w.stdout and res["n_pattern"] == 3
