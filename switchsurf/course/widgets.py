@@ -12,9 +12,18 @@ where a test runner cannot see it; :class:`Interactive` also re-raises it
 cell that created or moved the widget. :class:`Interactive` catches what a
 callback prints and draws in the kernel and fills the output area itself,
 so headless executors (nbconvert, Voilà, myst-nb) never stall on it.
+
+Displayed, an :class:`Interactive` offers two static representations beside
+its live view: ``text/html`` (the controls' values, the printed text and the
+figures of its output area) and ``text/plain`` (the values and the text).
+A live front end (JupyterLab, Voilà) draws the widget; the documentation
+site, which has no kernel to run the callbacks, shows the snapshot of the
+widget as it was displayed.
 """
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
@@ -76,6 +85,17 @@ class Interactive(_vbox()):
         the callback raises; the traceback is also shown in the output area.
         A broken callback therefore fails the notebook cell that created or
         moved the widget, under nbval as in a browser.
+
+    Notes
+    -----
+    When displayed, the widget's mime bundle holds, besides the widget view
+    (``application/vnd.jupyter.widget-view+json``, which JupyterLab and
+    Voilà draw), a static snapshot of its state at that moment
+    (:meth:`snapshot`): ``text/html`` with the controls' values, the printed
+    text and the figures as inline PNGs, and ``text/plain`` with the values
+    and the text. A front end without the widget manager or without a
+    kernel (the documentation site, a notebook viewer, a console) shows the
+    snapshot instead of a placeholder.
     """
 
     def __init__(self, f, **kwargs):
@@ -132,6 +152,21 @@ class Interactive(_vbox()):
         self.result = result
         return result
 
+    def snapshot(self):
+        """The widget as it is now, without a front end: ``{"text/html": ..., "text/plain": ...}``.
+
+        The controls' values as their readouts show them, then what the last
+        call printed and displayed: text as preformatted blocks, figures
+        (``image/png``) inline as data URIs, a traceback when the call raised.
+        """
+        return {"text/html": _snapshot_html(self), "text/plain": _snapshot_text(self)}
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = super()._repr_mimebundle_(**kwargs)
+        if bundle is None:
+            return None
+        return {**bundle, **self.snapshot()}
+
     def set(self, **values):
         """Set controls by argument name (each triggers the callback); returns ``result``."""
         unknown = sorted(set(values) - set(self._controls))
@@ -176,6 +211,75 @@ class _Capture:
         if error is not None:
             out.append(_error_output(error))
         return out
+
+
+def _readout(control):
+    """A control's value as its readout shows it: a selection's label, a slider's formatted value."""
+    label = getattr(control, "label", None)
+    if label is not None:
+        return str(label)
+    value = control.value
+    fmt = getattr(control, "readout_format", None)
+    if fmt:
+        try:
+            return format(value, fmt)
+        except (TypeError, ValueError):
+            pass
+    return str(value)
+
+
+def _control_values(widget):
+    return [f"{control.description or name} = {_readout(control)}" for name, control in widget.controls.items()]
+
+
+#: Terminal colour codes, which IPython's tracebacks carry.
+_ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
+
+
+def _plain(text):
+    """Text without terminal colour codes."""
+    return _ANSI.sub("", text)
+
+
+def _texts(output):
+    """The text parts of one nbformat output dict, in order."""
+    kind = output.get("output_type")
+    if kind == "stream":
+        return [output.get("text", "")]
+    if kind == "error":
+        return [_plain("\n".join(output.get("traceback", [])))]
+    data = output.get("data", {})
+    if "text/plain" in data and not ({"image/png", "text/html", "image/svg+xml"} & set(data)):
+        return [data["text/plain"]]
+    return []
+
+
+def _snapshot_text(widget):
+    parts = [", ".join(_control_values(widget))]
+    for output in widget.out.outputs:
+        parts.extend(t.rstrip("\n") for t in _texts(output))
+    return "\n".join(p for p in parts if p) + "\n"
+
+
+def _snapshot_html(widget):
+    from html import escape
+
+    items = "".join(f"<li>{escape(v)}</li>" for v in _control_values(widget))
+    parts = [f'<ul class="switchsurf-snapshot-controls">{items}</ul>']
+    for output in widget.out.outputs:
+        data = output.get("data", {})
+        if "image/png" in data:
+            png = data["image/png"]
+            png = png if isinstance(png, str) else png.decode("ascii")
+            alt = escape(str(data.get("text/plain", "figure")), quote=True)
+            parts.append(f'<img src="data:image/png;base64,{png.strip()}" alt="{alt}">')
+        elif "image/svg+xml" in data:
+            parts.append(str(data["image/svg+xml"]))
+        elif "text/html" in data:
+            parts.append(str(data["text/html"]))
+        else:
+            parts.extend(f"<pre>{escape(t)}</pre>" for t in _texts(output) if t)
+    return f'<div class="switchsurf-snapshot">{"".join(parts)}</div>'
 
 
 def _error_output(error):
