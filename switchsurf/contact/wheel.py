@@ -108,7 +108,7 @@ class WheelProfile:
     Notes
     -----
     The points are checked and cleaned as the rail slices are
-    (:func:`switchsurf.slices.clean_profile`, in CONTACT's frame and mm):
+    (:func:`switchsurf.io.clean.clean_profile`, in CONTACT's frame and mm):
     points closer than 1e-3 of the largest spacing are merged (with a
     warning), zig-zags and loops are refused; the nodes are then ordered by
     increasing y. The spline is C² and passes through every node; a
@@ -163,7 +163,7 @@ class WheelProfile:
         Parameters
         ----------
         s : array_like, shape (...)
-            Arc length along the profile (m), 0 <= s <= :attr:`length`.
+            Arc length along the profile (m), 0 <= s <= ``length``.
         nu : int
             Derivative order (0, 1 or 2).
 

@@ -100,7 +100,7 @@ def write_track(path, track, *, comments=()):
     """Write a :class:`Track` (or a dict name -> TrackCurve) in the native format.
 
     Curves without C_H data are written with C_H = 0. Values are written in SI
-    units, exactly (see :mod:`switchsurf.io._table`).
+    units, exactly (see ``switchsurf.io._table``).
     """
     curves = track.curves() if isinstance(track, Track) else dict(track)
     rows = []

@@ -36,7 +36,7 @@ of its own (parts mode does).
 
 What a mode supplies
 --------------------
-A subclass calls :meth:`RunningSurface._init_surface` with its track curve,
+A subclass calls ``RunningSurface._init_surface`` with its track curve,
 section positions, ``ends``, blend lengths and the orientation of each
 segment, and implements
 
@@ -45,7 +45,7 @@ segment, and implements
   derivatives D[q, a, b] = ∂^(a+b)(y, z)/∂t^a ∂S^b at checked, flat queries
   anywhere in ``S_range`` (NaN where a part is absent); a mode that
   evaluates only between the sections gets the ends from
-  :meth:`_with_end_blends`;
+  ``_with_end_blends``;
 - optionally ``_locate(S, y)`` → (seg, t), flat, seg = −1 and t = NaN where
   nothing covers y; the default finds the segment whose boundary curves
   enclose y and solves y(t, S) = y by Newton's method.
@@ -206,7 +206,7 @@ class RunningSurface:
 
         The whole track curve for ``ends="sweep"``; for ``ends="error"`` the
         first to the last section, or the incoming to the outgoing profile
-        when the surface has them (:attr:`S_ends`).
+        when the surface has them (``S_ends``).
         """
         if self.ends == "sweep":
             return self.curve.S_range
