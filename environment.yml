@@ -20,5 +20,10 @@ dependencies:
   - voila>=0.5
   - playwright>=1.40
   - pytest-playwright>=0.4
+  # docs
+  - sphinx>=7.3
+  - pydata-sphinx-theme>=0.15
+  - myst-nb>=1.1
+  - numpydoc>=1.7
   - pip:
       - -e .
