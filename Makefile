@@ -36,7 +36,8 @@ test: $(VENV)/.full
 	MPLBACKEND=Agg $(BIN)/python -m pytest --nbval-lax --nbval-current-env notebooks/
 	$(BIN)/python -m pytest tests/browser
 
-# Widget notebooks in headless Chromium (skipped, with a how-to, when there is no browser)
+# In headless Chromium: the widget notebooks in Voilà and JupyterLab, and the built site
+# (skipped, with a how-to, when there is no browser; the site tests when make docs has not run)
 test-browser: $(VENV)/.full
 	$(BIN)/python -m pytest tests/browser
 

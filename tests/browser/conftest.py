@@ -1,12 +1,19 @@
-"""Browser tests: widget notebooks served by Voilà, driven in headless Chromium.
+"""Browser tests: widget notebooks served by Voilà or JupyterLab, and the
+documentation site, driven in headless Chromium.
 
 nbval executes the notebooks without a front end; these tests open them the
 way a student does, in a real browser, move the sliders and check that the
-printed text and the figure follow.
+printed text and the figure follow; and they read the built site as a reader
+does.
 
 * The notebooks are served by Voilà from *this* Python environment
   (``sys.executable -m voila``) on a free 127.0.0.1 port, started once per
-  session with a bounded wait and stopped at the end.
+  session with a bounded wait and stopped at the end. JupyterLab is started
+  the same way, with a token, as ``make lab`` starts it, on a copy of
+  ``notebooks/`` (so that nothing it saves can touch the repository).
+* The site (``docs/_build/html``, or ``$SWITCHSURF_SITE``) is served by a
+  plain HTTP server on 127.0.0.1; its tests are skipped, saying so, when the
+  site has not been built (``make docs``).
 * Chromium is Debian's ``/usr/bin/chromium`` (or ``$SWITCHSURF_CHROMIUM``),
   driven by Playwright through pytest-playwright; Playwright's own browser
   download is never used.
@@ -18,13 +25,18 @@ printed text and the figure follow.
 
 from __future__ import annotations
 
+import functools
+import http.server
+import json
 import os
 import re
+import secrets
 import shutil
 import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 import urllib.error
 import urllib.request
@@ -40,6 +52,7 @@ REPO = HERE.parents[1]
 FIXTURES = HERE / "fixtures"
 
 CHROMIUM = os.environ.get("SWITCHSURF_CHROMIUM", "/usr/bin/chromium")
+SITE = Path(os.environ.get("SWITCHSURF_SITE", REPO / "docs" / "_build" / "html"))
 SCREENSHOTS = Path(os.environ.get("SWITCHSURF_SCREENSHOTS", REPO / "browser-screenshots"))
 
 # Headless Chromium as root on a closed network: no sandbox (root), no GPU,
@@ -154,19 +167,7 @@ class VoilaServer:
 def voila_server(tmp_path_factory) -> VoilaServer:
     """Voilà serving the repository (course notebooks and test fixtures)."""
     home = tmp_path_factory.mktemp("jupyter")
-    env = dict(os.environ)
-    # The kernel must draw inline PNGs: a non-interactive MPLBACKEND such as
-    # the Agg that `make test` sets would stop figures from being shown.
-    env.pop("MPLBACKEND", None)
-    # Only this environment's kernel spec and settings: none from the user's
-    # home, so the kernel is this environment's Python.
-    env.update(
-        JUPYTER_CONFIG_DIR=str(home / "config"),
-        JUPYTER_DATA_DIR=str(home / "data"),
-        JUPYTER_RUNTIME_DIR=str(home / "runtime"),
-        JUPYTER_PREFER_ENV_PATH="1",
-        PYTHONUNBUFFERED="1",
-    )
+    env = _isolated_jupyter_env(home)
     log = home / "voila.log"
     port = _free_port()
     cmd = [
@@ -198,15 +199,163 @@ def voila_server(tmp_path_factory) -> VoilaServer:
             time.sleep(0.1)
         yield server
     finally:
-        # Voilà and its kernels share one process group: end all of them.
+        _stop(proc)          # Voilà and its kernels share one process group
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    """End a server started with start_new_session=True, and its kernels (one process group)."""
+    try:
+        os.killpg(proc.pid, signal.SIGTERM)
+        proc.wait(timeout=10)
+    except ProcessLookupError:
+        pass
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=10)
+
+
+def _isolated_jupyter_env(home: Path) -> dict:
+    """The environment of a Jupyter server: this environment's kernel spec and settings only,
+    none from the user's home (so the kernel is this environment's Python), and no MPLBACKEND
+    (a non-interactive one such as the Agg that `make test` sets would stop inline figures)."""
+    env = dict(os.environ)
+    env.pop("MPLBACKEND", None)
+    env.update(
+        JUPYTER_CONFIG_DIR=str(home / "config"),
+        JUPYTER_DATA_DIR=str(home / "data"),
+        JUPYTER_RUNTIME_DIR=str(home / "runtime"),
+        JUPYTER_PREFER_ENV_PATH="1",
+        PYTHONUNBUFFERED="1",
+    )
+    return env
+
+
+# --------------------------------------------------------------------------- JupyterLab
+
+
+@dataclass
+class LabServer:
+    url: str
+    token: str
+    root: Path
+    log: Path
+
+    def tree_url(self, notebook: str) -> str:
+        """The URL that opens ``notebook`` (a name in ``root``) in JupyterLab, token included."""
+        return f"{self.url}/lab/tree/{notebook}?token={self.token}"
+
+    def api(self, path: str):
+        """GET ``/api/<path>`` as JSON."""
+        with urllib.request.urlopen(f"{self.url}/api/{path}?token={self.token}", timeout=5) as r:
+            return json.load(r)
+
+    def log_tail(self, n: int = 60) -> str:
         try:
-            os.killpg(proc.pid, signal.SIGTERM)
-            proc.wait(timeout=10)
-        except ProcessLookupError:
-            pass
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=10)
+            return "\n".join(self.log.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return "(no log)"
+
+
+#: JupyterLab user settings for the test: no news notification over the page,
+#: no autosave (the copy it works on is thrown away anyway).
+LAB_SETTINGS = {
+    "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {"fetchNews": "false"},
+    "@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False},
+}
+
+
+@pytest.fixture(scope="session")
+def lab_server(tmp_path_factory) -> LabServer:
+    """JupyterLab on 127.0.0.1 with a token, serving a copy of notebooks/ (what ``make lab`` opens)."""
+    home = tmp_path_factory.mktemp("jupyterlab")
+    root = home / "notebooks"
+    shutil.copytree(REPO / "notebooks", root, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    for name, values in LAB_SETTINGS.items():
+        path = home / "settings" / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(values))
+    env = _isolated_jupyter_env(home)
+    env.update(JUPYTERLAB_SETTINGS_DIR=str(home / "settings"), JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"))
+    token = secrets.token_hex(16)
+    port = _free_port()
+    log = home / "lab.log"
+    cmd = [
+        sys.executable, "-m", "jupyter", "lab",
+        "--no-browser",
+        f"--ServerApp.root_dir={root}",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        "--ServerApp.port_retries=0",
+        f"--IdentityProvider.token={token}",
+        # the closed network: no news feed, no update check
+        "--LabApp.news_url=",
+        "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+    ]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        cmd.append("--allow-root")          # CI runs as root
+    with open(log, "wb") as out:
+        proc = subprocess.Popen(cmd, cwd=root, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL, start_new_session=True)
+    server = LabServer(url=f"http://127.0.0.1:{port}", token=token, root=root, log=log)
+    try:
+        deadline = time.monotonic() + SERVER_START_TIMEOUT
+        while True:
+            if proc.poll() is not None:
+                pytest.fail(f"JupyterLab exited with code {proc.returncode}:\n{server.log_tail()}")
+            try:
+                server.api("status")
+                break
+            except (urllib.error.URLError, OSError, ValueError):
+                pass
+            if time.monotonic() > deadline:
+                pytest.fail(f"JupyterLab did not answer on {server.url} within "
+                            f"{SERVER_START_TIMEOUT:.0f} s:\n{server.log_tail()}")
+            time.sleep(0.1)
+        yield server
+    finally:
+        _stop(proc)
+
+
+# --------------------------------------------------------------------------- the built site
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    """Serves the site; records each request's status instead of printing it."""
+
+    def log_message(self, format, *args):  # noqa: A002 (the base class's name)
+        pass
+
+    def log_request(self, code="-", size="-"):
+        self.server.served.append((int(code) if str(code).isdigit() else code, self.path))
+
+
+@dataclass
+class SiteServer:
+    url: str
+    root: Path
+    served: list
+
+    def page_url(self, rel: str) -> str:
+        return f"{self.url}/{rel.lstrip('/')}"
+
+
+@pytest.fixture(scope="session")
+def site_server() -> SiteServer:
+    """The built documentation site, served on 127.0.0.1 (skips when it has not been built)."""
+    if not (SITE / "index.html").is_file():
+        pytest.skip(f"the documentation site is not built ({SITE / 'index.html'} is missing): "
+                    "run `make docs` first (`.ci/run` does)")
+    handler = functools.partial(_QuietHandler, directory=str(SITE))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    httpd.served = []
+    thread = threading.Thread(target=httpd.serve_forever, name="site-server", daemon=True)
+    thread.start()
+    try:
+        yield SiteServer(url=f"http://127.0.0.1:{httpd.server_address[1]}", root=SITE, served=httpd.served)
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+        thread.join(timeout=10)
 
 
 # --------------------------------------------------------------------------- browser
