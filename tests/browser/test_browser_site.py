@@ -38,7 +38,7 @@ EXECUTED = SITE.parent / "jupyter_execute" / "course"
 PAGE_TIMEOUT = 30_000  # ms, a static page and its images loaded
 
 
-# ------------------------------------------------------------------ helpers
+# ------------------------------------------------------------------ watching a page, counting figures
 
 class Watch:
     """What a page asked for while it was open: requests to other hosts, failures, error statuses."""
