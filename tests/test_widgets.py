@@ -355,7 +355,11 @@ def test_progress_bar_updates_its_widget(complete_switch, s1002):
     again = widgets.progress_bar(display=False)
     ss.contact_scan(complete_switch, s1002, np.linspace(1.0, 28.0, 40), 0.0, progress=again)
     assert again.bar.value == again.bar.max == 40 and again.calls == 3
-    assert "application/vnd.jupyter.widget-view+json" in again._repr_mimebundle_()
+    bundle = again._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    # the static snapshot a saved notebook and the site show: the finished bar
+    assert '<progress value="40" max="40">' in bundle["text/html"]
+    assert bundle["text/plain"] == again.label.value and again.label.value.endswith("40/40")
 
 
 def test_segmentation_rules_widget_follows_the_noise(demo_switch):

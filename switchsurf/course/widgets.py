@@ -517,6 +517,10 @@ class ProgressBar:
     sets the bar's ``max`` to total and its ``value`` to done, and the label
     to ``message done/total``; the bar turns green when done reaches total.
     Pass it as ``progress=`` to a long function (``ss.contact_scan``).
+    Displayed, it offers a static snapshot too (:meth:`snapshot`, an HTML
+    ``<progress>``); shown by :func:`progress_bar`, that display is updated
+    when the work finishes, so a saved notebook (and the documentation site)
+    shows the finished bar.
 
     Attributes
     ----------
@@ -535,6 +539,7 @@ class ProgressBar:
         self.label = Label("")
         self.widget = HBox([self.bar, self.label])
         self.calls = 0
+        self._display = None
 
     def __call__(self, done, total, message=""):
         total = max(int(total), 1)
@@ -546,9 +551,29 @@ class ProgressBar:
         self.label.value = f"{message} {int(done)}/{total}".strip()
         self.bar.bar_style = "success" if done >= total else ""
         self.calls += 1
+        if done >= total and self._display is not None:
+            self._display.update(self)      # the saved output holds the finished bar
+
+    def snapshot(self):
+        """The bar as it is now, without a front end: ``{"text/html": ..., "text/plain": ...}``.
+
+        An HTML ``<progress>`` element with the description and label beside
+        it; the plain text is ``description: label``.
+        """
+        from html import escape
+
+        value, total = int(self.bar.value), int(self.bar.max)
+        words = " ".join(w for w in (self.bar.description, self.label.value) if w)
+        html = (f'<div class="switchsurf-progress"><progress value="{value}" max="{total}"></progress> '
+                f"{escape(words)}</div>")
+        text = f"{self.bar.description}: {self.label.value}" if self.bar.description else self.label.value
+        return {"text/html": html, "text/plain": text or f"{value}/{total}"}
 
     def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
+        bundle = self.widget._repr_mimebundle_(**kwargs)
+        if bundle is None:
+            return None
+        return {**bundle, **self.snapshot()}
 
 
 def progress_bar(description="", *, display=True):
@@ -562,5 +587,5 @@ def progress_bar(description="", *, display=True):
     if display:
         from IPython.display import display as show
 
-        show(bar.widget)
+        bar._display = show(bar, display_id=True)
     return bar
