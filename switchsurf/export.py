@@ -92,7 +92,7 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None, *, progress=No
         Segments to include (default all).
     progress : callable, optional
         Called as ``progress(done, total, "meshing")`` as the samples are
-        evaluated, segment by segment in :data:`MESH_BLOCKS` blocks of S
+        evaluated, segment by segment in ``MESH_BLOCKS`` (10) blocks of S
         (:mod:`switchsurf.progress`). Default: silent.
 
     Returns

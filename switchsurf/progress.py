@@ -92,7 +92,7 @@ class StderrBar:
     interval : float
         Least time (s) between two redraws of an unfinished bar.
     clock : callable, optional
-        Returns the time in seconds; default :func:`time.monotonic` (tests pass a fake clock).
+        Returns the time in seconds; default ``time.monotonic`` (tests pass a fake clock).
 
     Attributes
     ----------

@@ -818,7 +818,7 @@ def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, n
         Called as ``progress(done, total, "first touch")`` before the first
         chunk and after each (:mod:`switchsurf.progress`; e.g.
         ``switchsurf.progress.stderr_bar()``); with a progress the chunks
-        hold at most :data:`PROGRESS_CHUNK` positions. Default: silent.
+        hold at most ``PROGRESS_CHUNK`` (32) positions. Default: silent.
 
     Returns
     -------

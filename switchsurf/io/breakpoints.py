@@ -67,8 +67,9 @@ def read_breakpoints(path):
     Raises
     ------
     DataFormatError
-        What :func:`switchsurf.io._table.read_table` refuses; a section whose
-        rows are not consecutive or whose k do not count 0, 1, … (naming the line).
+        A file that is not a switchsurf breakpoints table (wrong header,
+        version or columns, a bad number); a section whose rows are not
+        consecutive or whose k do not count 0, 1, …; each naming the line.
     """
     table = read_table(path, fmt=FORMAT, versions={VERSION}, columns=COLUMNS)
     c = table.columns
