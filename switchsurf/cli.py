@@ -45,16 +45,9 @@ def _build(args):
         raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
                               fix="name the output file .obj, .vtk or .csv")
     start = time.perf_counter()
-    track = read_track(args.track)
-    sections = read_profiles(args.profiles, spline=args.profile_spline)
-    declared = {s.curve for s in sections if s.curve is not None}
-    name = args.curve or (declared.pop() if len(declared) == 1 else "right")
-    for k, sec in enumerate(sections):
-        args.progress(k, len(sections), "segmenting sections")
-        sec.breakpoints
-    args.progress(len(sections), len(sections), "segmenting sections")
-    surface = SwitchSurface(track[name], sections, longitudinal=args.longitudinal,
-                            parameterisation=args.parameterisation, ends=args.ends)
+    surface, _ = _switch_surface(args, args.track, args.profiles, spline=args.profile_spline,
+                                 longitudinal=args.longitudinal, parameterisation=args.parameterisation,
+                                 ends=args.ends)
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S, progress=args.progress)
     _write(args, mesh)
     angle, join, S = surface.max_crease()
@@ -83,9 +76,46 @@ def _add_build(sub):
     b.add_argument("--parameterisation", default="y-linear", choices=("y-linear", "arc-length"))
     b.add_argument("--ends", default="sweep", choices=("sweep", "error"),
                    help="beyond the first and last section: swept end profiles (default) or nothing")
+    _add_switch_options(b)
     b.add_argument("--n-t", type=int, default=21, help="mesh points across each segment (default 21)")
     b.add_argument("--n-S", type=int, default=301, help="mesh points along the track (default 301)")
     b.set_defaults(func=_build)
+
+
+def _add_switch_options(parser):
+    """The options of a thesis-mode switch read from native files, shared by build and contact."""
+    parser.add_argument("--segmentation", choices=("sign", "pattern"), default="sign",
+                        help="how each section is split: at the sign changes of z'' (the thesis's rule, "
+                             "default) or by fitting the crown-valley-crown pattern (measured, noisy profiles)")
+    parser.add_argument("--incoming", default=None,
+                        help="native profile file of the plain rail before the switch (one section)")
+    parser.add_argument("--outgoing", default=None,
+                        help="native profile file of the plain rail after the switch (one section)")
+
+
+def _switch_surface(args, track_file, profile_file, spline="cubic", **surface_options):
+    """(SwitchSurface, description) from a native track file, profile file and the plain-rail ends."""
+    from .io.profiles import read_profiles
+    from .io.track import read_track
+    from .surfaces.thesis import SwitchSurface
+
+    rule = {} if args.segmentation == "sign" else {"segmentation": "pattern"}
+    track = read_track(track_file)
+    sections = read_profiles(profile_file, spline=spline, **rule)
+    declared = {s.curve for s in sections if s.curve is not None}
+    name = args.curve or (declared.pop() if len(declared) == 1 else "right")
+    for k, sec in enumerate(sections):
+        args.progress(k, len(sections), "segmenting sections")
+        sec.breakpoints
+    args.progress(len(sections), len(sections), "segmenting sections")
+    # a plain rail head is one crown: with the pattern rule, that is its pattern
+    end_rule = {} if args.segmentation == "sign" else {"segmentation": "pattern", "pattern": (-1,)}
+    ends = {which: _end_profile(path, which, spline, **end_rule) if path else None
+            for which, path in (("incoming", args.incoming), ("outgoing", args.outgoing))}
+    surface = SwitchSurface(track[name], sections, **ends, **surface_options)
+    complete = " with " + " and ".join(k for k, v in ends.items() if v is not None) if any(ends.values()) else ""
+    return surface, (f"{pathlib.Path(profile_file).name} ({len(sections)} sections on the {name} curve of "
+                     f"{pathlib.Path(track_file).name}{complete})")
 
 
 def _build_slices(args):
@@ -178,10 +208,10 @@ def positions(text, option):
     return values
 
 
-def _end_profile(path, which, spline):
+def _end_profile(path, which, spline, **options):
     from .io.profiles import read_profiles
 
-    found = read_profiles(path, spline=spline)
+    found = read_profiles(path, spline=spline, **options)
     if len(found) != 1:
         raise SwitchSurfError(f"the {which} profile file holds {len(found)} sections; it must hold one", file=path,
                               fix=f"give --{which} a file with the single plain-rail section "
@@ -204,6 +234,10 @@ def _contact_surface(args):
         if args.incoming or args.outgoing:
             raise SwitchSurfError("--incoming/--outgoing add plain rails to the thesis-mode switch; a slices "
                                   "file holds its own end slices", fix="drop them, or give TRACK PROFILES")
+        if args.segmentation != "sign":
+            raise SwitchSurfError("--segmentation splits the sections of TRACK PROFILES; a slices file's parts "
+                                  "are given by its feature points",
+                                  fix="drop --segmentation (in Python, SliceSet.segmented() fits a pattern)")
         if args.curve and not args.track:
             raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
                                   fix="give --track TRACK, or drop --curve to use the straight reference line")
@@ -224,10 +258,6 @@ def _contact_surface(args):
                                       longitudinal=None if longitudinal == "auto" else longitudinal,
                                       profile_scale=args.profile_scale, progress=args.progress)
         return surface, f"{pathlib.Path(slices).name} ({surface.slices.n_slices} slices on {where})"
-    from .io.profiles import read_profiles
-    from .io.track import read_track
-    from .surfaces.thesis import SwitchSurface
-
     if args.track:
         raise SwitchSurfError("--track places a slices file; with TRACK PROFILES the track is the first SOURCE",
                               fix="drop --track")
@@ -236,16 +266,7 @@ def _contact_surface(args):
         raise SwitchSurfError(f"--longitudinal {longitudinal} is not a spline kind",
                               fix="use one of " + ", ".join(SPLINE_KINDS))
     track_file, profile_file = args.source
-    track = read_track(track_file)
-    sections = read_profiles(profile_file)
-    declared = {s.curve for s in sections if s.curve is not None}
-    name = args.curve or (declared.pop() if len(declared) == 1 else "right")
-    ends = {which: _end_profile(path, which, "cubic") if path else None
-            for which, path in (("incoming", args.incoming), ("outgoing", args.outgoing))}
-    surface = SwitchSurface(track[name], sections, longitudinal=longitudinal, **ends)
-    complete = " with " + " and ".join(k for k, v in ends.items() if v is not None) if any(ends.values()) else ""
-    return surface, (f"{pathlib.Path(profile_file).name} ({len(sections)} sections on the {name} curve of "
-                     f"{pathlib.Path(track_file).name}{complete})")
+    return _switch_surface(args, track_file, profile_file, longitudinal=longitudinal)
 
 
 def _contact(args):
@@ -333,8 +354,7 @@ def _add_contact(sub):
                    help="gap (m) within which a further gap minimum is reported as a contact (default 0.0005)")
     c.add_argument("--curve", choices=("left", "right"), default=None,
                    help="track curve of the sections (TRACK PROFILES) or of --track (slices)")
-    c.add_argument("--incoming", default=None, help="profile file of the plain rail before the switch (thesis mode)")
-    c.add_argument("--outgoing", default=None, help="profile file of the plain rail after the switch (thesis mode)")
+    _add_switch_options(c)
     c.add_argument("--longitudinal", default=None,
                    help="scheme in S: a spline kind for TRACK PROFILES (default cubic); auto, not-a-knot, "
                         "adaptive or pchip for slices (default auto)")

@@ -135,6 +135,7 @@ def test_contact_on_the_left_side(tmp_path):
     (["--out", "scan.txt"], ["written as CSV", "name the output file .csv"]),
     (["--longitudinal", "akima"], ["not a scheme of parts mode", "not-a-knot"]),
     (["--incoming", "in.csv"], ["holds its own end slices"]),
+    (["--segmentation", "pattern"], ["feature points", "SliceSet.segmented"]),
     (["--curve", "right"], ["no --track"]),
 ])
 def test_contact_refuses_bad_input_clearly(tmp_path, capsys, args, words):

@@ -45,3 +45,48 @@ def test_surface_demo_writes_figures_and_mesh(tmp_path):
     assert {"fig17_complete_surface.png", "fig14_segment_I.png", "fig15_segment_II.png",
             "fig16_segment_III.png", "fig12_13_nodes_and_splines.png", "switch_surface.obj"} <= names
     assert all(p.stat().st_size > 1000 for p in out["files"].values())
+
+
+def _mesh(tmp_path, name, *options):
+    out = tmp_path / name
+    assert main(["build", str(track_path()), str(PROFILES), "--out", str(out), "--n-t", "5", "--n-S", "31",
+                 *options]) == 0
+    return np.genfromtxt(out, delimiter=",", names=True)
+
+
+def test_build_the_complete_switch_from_its_plain_rails(tmp_path):
+    from switchsurf.io.profiles import read_profiles
+
+    incoming = PROFILES.with_name("demo_incoming.csv")
+    complete = _mesh(tmp_path, "complete.csv", "--incoming", str(incoming),
+                     "--outgoing", str(PROFILES.with_name("demo_outgoing.csv")))
+    swept = _mesh(tmp_path, "swept.csv")
+    # the blade (I) begins at its toe, S = 3 m; swept, it reaches back to the track's start
+    assert complete["S"][complete["segment"] == 0].min() >= 3.0
+    assert swept["S"][swept["segment"] == 0].min() < 1.0
+    # before the incoming profile (S = 2 m) the stock rail (III) is that profile swept: its own spline
+    rail = read_profiles(incoming)[0]
+    before = (complete["segment"] == 2) & (complete["S"] < rail.S)
+    assert before.sum() >= 5
+    assert np.allclose(complete["z_local"][before], rail(complete["y_local"][before]), atol=1e-12)
+
+
+def test_build_with_the_pattern_rule(tmp_path):
+    import switchsurf as ss
+
+    pattern = _mesh(tmp_path, "pattern.csv", "--segmentation", "pattern")
+    sign = _mesh(tmp_path, "sign.csv")
+    track, sections = ss.demo.load()
+    truth = ss.demo.load_true_breakpoints()
+    by_pattern = [sec.replace(segmentation="pattern") for sec in sections]
+    # the rule took effect: the segments are the pattern fit's, at the sections within 0.1 mm of the
+    # generator's true breakpoints (the sign rule misses the planed blade face's by up to 1.2 mm)
+    assert max(np.abs(sec.breakpoints - truth[sec.label].y).max() for sec in by_pattern) < 1e-4
+    surface = ss.SwitchSurface(track.right, by_pattern)
+    for seg in range(3):
+        for t in (0.0, 1.0):
+            a = pattern[(pattern["segment"] == seg) & (pattern["t"] == t)]
+            b = sign[(sign["segment"] == seg) & (sign["t"] == t)]
+            assert np.array_equal(a["S"], b["S"])
+            assert np.allclose(a["y_local"], surface.segment_boundaries(a["S"])[:, seg + int(t)], atol=1e-12)
+    assert np.abs(pattern["y_local"] - sign["y_local"]).max() > 5e-4
