@@ -143,6 +143,33 @@ def test_heights_agree_with_the_literal_published_scheme(name):
     assert np.max(np.abs(fast[both] - slow[both])) < 1e-9          # in fact: round-off
 
 
+@pytest.mark.parametrize("n_sub", [1, 4])
+def test_height_index_bounds_hold_every_point_of_their_patch(n_sub):
+    from switchsurf.surfaces.parts import build, roots
+
+    patch = PartsSurface(_read("uk_interrupt_v1.slcs")).patch
+    lo, hi = roots.patch_bounds(patch, n_sub)
+    K, nj = patch.knots.size - 1, patch.n_points - 1
+    assert lo.shape == hi.shape == (K * n_sub, nj)
+    rng = np.random.default_rng(11)
+    r, j = np.nonzero(np.isfinite(lo))
+    pick = rng.choice(r.size, 4000, replace=False)
+    r, j = np.repeat(r[pick], 6), np.repeat(j[pick], 6)
+    tau, u = rng.uniform(0, 1, r.size), rng.uniform(0, 1, r.size)
+    i, m = r // n_sub, r % n_sub
+    S = patch.knots[i] + (m + tau) * np.diff(patch.knots)[i] / n_sub
+    y = build.evaluate(patch, j + u, S)[:, 0]                 # sampled by the patch's own evaluation
+    ok = np.isfinite(y)
+    assert ok.mean() > 0.99
+    assert np.all(lo[r, j][ok] <= y[ok] + 1e-15) and np.all(y[ok] <= hi[r, j][ok] + 1e-15)
+    if n_sub > 1:                                             # shorter sub-pieces: tighter bounds
+        lo1, hi1 = (np.repeat(b, n_sub, axis=0) for b in roots.patch_bounds(patch, 1))
+        fin = np.isfinite(lo1)
+        assert np.array_equal(fin, np.isfinite(lo))
+        assert np.all(lo1[fin] <= lo[fin] + 1e-15) and np.all(hi[fin] <= hi1[fin] + 1e-15)
+        assert (hi - lo)[fin].mean() < 0.6 * (hi1 - lo1)[fin].mean()
+
+
 @pytest.mark.parametrize("name", ["uk_interrupt_v1.slcs", "cross+wing.slcs"])
 def test_points_agree_with_the_literal_published_scheme(name):
     sl = _read(name)

@@ -2,15 +2,23 @@
 
 Among the v segments [j, j+1] whose y-range contains y, tried in increasing
 v (from the track-centre side), the first root of y(S, v) = y counts, and
-z(S, v) there is the height (CONTACT's rule). Each segment at fixed S is a
-cubic in u = v − j; its y-range over a patch [S_i, S_i+1] × [j, j+1] is
-bounded by the Bernstein coefficients of its columns' cubics in S and its
-four B-spline coefficients (convex hulls). An index of 1 mm bins in y lists,
-per S piece, the segments whose bounds meet each bin, in increasing v
-(:func:`height_index`); sign changes are looked for on four sub-intervals of
-each candidate, and the first is refined by safeguarded Newton–bisection to
-1e-12 in u. Two roots closer than a quarter segment (≈ 0.12 mm) can be
-missed — only at a vertical tangent.
+z(S, v) there is the height (CONTACT's rule). On a patch [S_i, S_i+1] ×
+[j, j+1], y is a bicubic in (σ, u) = (S − S_i, v − j); it is bounded on each
+quarter of the piece in S by its 16 tensor-product Bernstein coefficients
+(convex hull; :func:`patch_bounds`). An index of 1 mm bins in y lists, per
+quarter piece, the segments whose bounds meet each bin, in increasing v
+(:func:`height_index`); a candidate is one gather of its 16 polynomial
+coefficients, evaluated at the query's S into a cubic in u; sign changes are
+looked for on four sub-intervals of each candidate, and the first is
+refined by Newton's method (safeguarded by bisection) to 1e-12 in u. Two
+roots closer than a quarter segment (≈ 0.12 mm) can be missed — only at a
+vertical tangent.
+
+Most of the cost is the number of candidates a query looks at: with bounds
+over whole pieces in S and over the four B-spline coefficients of a segment
+(an earlier index), a random query over the 20-slice UK set evaluated 6.3
+candidates on average; with the tensor Bernstein bounds on quarter pieces,
+1.2 (``benchmarks/bench_slices.py`` times it).
 """
 
 from __future__ import annotations
@@ -19,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .build import UNIFORM, uniform_weights
+from .build import UNIFORM
 
 __all__ = ["HeightIndex", "height_index", "patch_bounds", "solve_v"]
 
@@ -30,19 +38,23 @@ class HeightIndex:
 
     Attributes
     ----------
-    lo, hi : ndarray, shape (K, N − 1)
-        Bounds of y over each patch (m); ±inf where undefined.
-    start : ndarray of int, shape (K, n_bins + 1)
-        For piece i and bin b, the candidates are ``segments[start[i, b]:start[i, b + 1]]``
-        (compressed rows; the segments of a bin sorted in v).
+    lo, hi : ndarray, shape (K·n_sub, N − 1)
+        Bounds of y over each patch (m), row i·n_sub + m for the sub-piece m
+        of S piece i (:func:`patch_bounds`); ±inf where undefined.
+    start : ndarray of int, shape (K·n_sub, n_bins + 1)
+        For sub-piece row r and bin b, the candidates are
+        ``segments[start[r, b]:start[r, b + 1]]`` (compressed rows; the
+        segments of a bin sorted in v).
     segments : ndarray of int
-        The candidate segments j, bin after bin, piece after piece.
+        The candidate segments j, bin after bin, sub-piece after sub-piece.
     y0, width : float
         First bin's lower edge and the bin width (m).
-    windows : ndarray, shape (K, N − 1, 4, 4)
-        For piece i and segment j, the y power coefficients (highest first, in
-        σ) of the four columns j … j + 3 that make the segment, side by side
-        in memory (one gather per candidate).
+    y_poly, z_poly : ndarray, shape (K, N − 1, 4, 4)
+        For piece i and segment j, y and z as polynomials in (σ, u):
+        ``[i, j, p, a]`` is the coefficient of σ^(3−p)·u^a (σ = S − knot_i,
+        u = v − j), so one gather of 16 numbers gives a candidate's cubic in
+        u at any S. Together 256 bytes per patch (about 46 MB for the
+        148-slice UK crossing).
     """
 
     lo: np.ndarray
@@ -51,61 +63,109 @@ class HeightIndex:
     segments: np.ndarray
     y0: float
     width: float
-    windows: np.ndarray
+    y_poly: np.ndarray
+    z_poly: np.ndarray
+    n_sub: int = 1
+    """Sub-pieces per S piece of ``lo``, ``hi`` and ``start``."""
 
     @property
     def n_bins(self):
         return self.start.shape[1] - 1
 
 
-def patch_bounds(patch):
-    """Bounds of y over each patch [knots_i, knots_i+1] × [v_j, v_j+1]: (lo, hi), shape (K, N − 1).
+#: Power (ascending) to Bernstein coefficients of a cubic on [0, 1].
+_TO_BERNSTEIN = np.array([[1.0, 0.0, 0.0, 0.0],
+                          [1.0, 1 / 3, 0.0, 0.0],
+                          [1.0, 2 / 3, 1 / 3, 0.0],
+                          [1.0, 1.0, 1.0, 1.0]])
 
-    Each column's cubic in S is bounded on its piece by its Bernstein
-    coefficients, and the patch by its four columns (convex hulls); +inf and
-    −inf where the patch is undefined.
-    """
-    a = patch.A[..., 0]                                  # (K, M, 4) highest power first
-    h = np.diff(patch.knots)[:, None]
-    a3, a2, a1, a0 = (a[..., p] for p in range(4))
-    bern = np.stack([a0, a0 + a1 * h / 3, a0 + 2 * a1 * h / 3 + a2 * h * h / 3,
-                     a0 + a1 * h + a2 * h * h + a3 * h ** 3], axis=-1)
-    with np.errstate(invalid="ignore"):
-        cmin, cmax = bern.min(axis=-1), bern.max(axis=-1)
+
+def _segment_polys(patch):
+    """y and z of every patch as polynomials in (σ, u): shape (K, N − 1, 4, 4) each (:class:`HeightIndex`)."""
     nj = patch.n_points - 1
-    lo = np.min(np.stack([cmin[:, r:r + nj] for r in range(4)]), axis=0)
-    hi = np.max(np.stack([cmax[:, r:r + nj] for r in range(4)]), axis=0)
+    # segment j at fixed S is Σ_c column_{j+c}(S)·w_c(u), w = the uniform B-spline weights (UNIFORM)
+    out = []
+    for x in (0, 1):
+        cols = np.stack([patch.A[:, c:c + nj, :, x] for c in range(4)], axis=-1)   # (K, nj, 4 p, 4 c)
+        out.append(cols @ UNIFORM)                                                 # (K, nj, 4 p, 4 a)
+    return tuple(out)
+
+
+def patch_bounds(patch, n_sub=1, y_poly=None):
+    """Bounds of y over each patch [knots_i, knots_i+1] × [v_j, v_j+1], its S piece cut in ``n_sub``.
+
+    y on a patch is a bicubic in (σ, u); on the sub-piece m, σ = (m + τ)·h/n_sub,
+    it is bounded by its 16 tensor-product Bernstein coefficients in (τ, u)
+    on [0, 1]² (convex hull), a bound that tightens as the sub-pieces
+    shorten and as u spans one segment.
+
+    Returns
+    -------
+    lo, hi : ndarray, shape (K·n_sub, N − 1)
+        Row i·n_sub + m: sub-piece m of piece i (m); +inf and −inf where the
+        patch is undefined.
+    """
+    if y_poly is None:
+        y_poly = _segment_polys(patch)[0]
+    K, nj = y_poly.shape[:2]
+    h = np.diff(patch.knots) / n_sub                                    # (K,) sub-piece lengths
+    s0 = (np.arange(K * n_sub) % n_sub) * np.repeat(h, n_sub)           # (R,) sub-piece starts in σ
+    hs = np.repeat(h, n_sub)
+    # Taylor shift σ = s0 + hs·τ: T[r, e', e] = C(e, e')·s0^(e − e')·hs^e' (ascending powers)
+    e = np.arange(4)
+    binom = np.array([[1, 1, 1, 1], [0, 1, 2, 3], [0, 0, 1, 3], [0, 0, 0, 1]], dtype=float)
+    with np.errstate(invalid="ignore"):
+        T = (binom[None] * s0[:, None, None] ** np.clip(e[None, :] - e[:, None], 0, None)[None]
+             * hs[:, None, None] ** e[None, :, None] * (e[None, :] >= e[:, None])[None])
+    L = (_TO_BERNSTEIN @ T).reshape(K, n_sub, 4, 4)                     # σ-powers → τ-Bernstein, per sub-piece
+    C = y_poly[:, :, ::-1, :] @ _TO_BERNSTEIN.T                         # (K, nj, 4 e ascending in σ, 4 c)
+    lo, hi = np.empty((K, n_sub, nj)), np.empty((K, n_sub, nj))
+    with np.errstate(invalid="ignore"):
+        for m in range(n_sub):
+            B = (L[:, m, None] @ C).reshape(K, nj, 16)                  # (K, nj, 4 b × 4 c)
+            lo[:, m], hi[:, m] = _tree(np.minimum, B), _tree(np.maximum, B)
+    lo, hi = lo.reshape(K * n_sub, nj), hi.reshape(K * n_sub, nj)
     d = patch.defined
-    ok = d[:, :nj] & d[:, 1:nj + 1] & d[:, 2:nj + 2] & d[:, 3:nj + 3]
+    ok = np.repeat(d[:, :nj] & d[:, 1:nj + 1] & d[:, 2:nj + 2] & d[:, 3:nj + 3], n_sub, axis=0)
     return np.where(ok, lo, np.inf), np.where(ok, hi, -np.inf)
 
 
-def height_index(patch, width=1e-3):
+def _tree(op, B):
+    """``op`` over the last axis of length 16 by halving (much faster than a reduction over it)."""
+    while B.shape[-1] > 1:
+        half = B.shape[-1] // 2
+        B = op(B[..., :half], B[..., half:])
+    return B[..., 0]
+
+
+#: Sub-pieces in S of the height index: bounds over a quarter of each piece.
+N_SUB = 4
+
+
+def height_index(patch, width=1e-3, n_sub=N_SUB):
     """The :class:`HeightIndex` of a patch: its bounds and the segments meeting each y bin."""
-    lo, hi = patch_bounds(patch)
-    K = lo.shape[0]
-    nj = patch.n_points - 1
-    Ay = patch.A[..., 0]                                       # (K, M, 4)
-    windows = np.ascontiguousarray(np.stack([Ay[:, r:r + nj] for r in range(4)], axis=2))   # (K, nj, 4, 4)
+    y_poly, z_poly = _segment_polys(patch)
+    lo, hi = patch_bounds(patch, n_sub, y_poly)
+    R = lo.shape[0]
     fin = np.isfinite(lo)
     if not np.any(fin):
-        return HeightIndex(lo, hi, np.zeros((K, 2), dtype=np.intp), np.zeros(0, dtype=np.intp), 0.0, width,
-                           windows)
+        return HeightIndex(lo, hi, np.zeros((R, 2), dtype=np.intp), np.zeros(0, dtype=np.intp), 0.0, width,
+                           y_poly, z_poly, n_sub)
     y0 = float(np.min(lo[fin]))
     nb = int(np.floor((np.max(hi[fin]) - y0) / width)) + 1
-    ii, jj = np.nonzero(fin)                                   # ordered by piece, then v
+    ii, jj = np.nonzero(fin)                                   # ordered by sub-piece, then v
     b0 = np.floor((lo[ii, jj] - y0) / width).astype(np.intp)
     span = np.floor((hi[ii, jj] - y0) / width).astype(np.intp) - b0 + 1
     rep = np.repeat(np.arange(ii.size), span)
     bins = b0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
-    key = ii[rep] * nb + bins                                  # (piece, bin) of every entry
+    key = ii[rep] * nb + bins                                  # (sub-piece, bin) of every entry
     order = np.argsort(key, kind="stable")                     # stable: v stays increasing within a bin
-    counts = np.bincount(key, minlength=K * nb).reshape(K, nb)
-    start = np.zeros((K, nb + 1), dtype=np.intp)
+    counts = np.bincount(key, minlength=R * nb).reshape(R, nb)
+    start = np.zeros((R, nb + 1), dtype=np.intp)
     flat = np.concatenate([[0], np.cumsum(counts.ravel())])
-    start[:, :nb] = flat[:-1].reshape(K, nb)
-    start[:, nb] = flat[1:].reshape(K, nb)[:, -1]
-    return HeightIndex(lo, hi, start, jj[rep][order].astype(np.intp), y0, width, windows)
+    start[:, :nb] = flat[:-1].reshape(R, nb)
+    start[:, nb] = flat[1:].reshape(R, nb)[:, -1]
+    return HeightIndex(lo, hi, start, jj[rep][order].astype(np.intp), y0, width, y_poly, z_poly, n_sub)
 
 
 def solve_v(patch, index, S, y, *, chunk=4096, jet=0):
@@ -142,57 +202,65 @@ def solve_v(patch, index, S, y, *, chunk=4096, jet=0):
     return (v, J) if jet else v
 
 
+def _horner_S(G, s):
+    """The polynomials ``G`` (n, 4 σ powers highest first, 4) at σ = s (n,): shape (n, 4)."""
+    s = s[:, None]
+    return ((G[:, 0] * s + G[:, 1]) * s + G[:, 2]) * s + G[:, 3]
+
+
 def _solve(patch, index, i_all, sig_all, y, chunk, jet):
     """:func:`solve_v` on the pieces ``i_all`` at local positions ``sig_all``: (v, J or an empty array)."""
     v_out = np.full(y.size, np.nan)
     J_out = np.full((y.size, 2, 2, 2) if jet else (y.size, 0, 0, 0), np.nan)
     lo_b, hi_b, start, segments = index.lo, index.hi, index.start, index.segments
-    nb = index.n_bins
+    nb, nj, n_sub = index.n_bins, index.y_poly.shape[1], index.n_sub
+    h = np.diff(patch.knots)
+    flat_y, flat_z = index.y_poly.reshape(-1, 4, 4), index.z_poly.reshape(-1, 4, 4)
     sub = np.linspace(0.0, 1.0, 5)
-    Wsub = uniform_weights(sub)                         # (5, 4)
+    Usub = sub[None, :] ** np.arange(4)[:, None]           # (4, 5): u^a at the sub-points
     for c0 in range(0, y.size, chunk):
         sl = slice(c0, c0 + chunk)
         i, sig, yq = i_all[sl], sig_all[sl], y[sl]
+        m = np.clip((sig * (n_sub / h[i])).astype(np.intp), 0, n_sub - 1)    # the sub-piece in S
+        row = i * n_sub + m
         with np.errstate(invalid="ignore"):
             bq = np.floor((yq - index.y0) / index.width)
         inrange = (bq >= 0) & (bq < nb)
         bq = np.where(inrange, bq, 0).astype(np.intp)
-        first, last = start[i, bq], start[i, bq + 1]
+        first, last = start[row, bq], start[row, bq + 1]
         n = np.where(inrange, last - first, 0)
         qq = np.repeat(np.arange(i.size), n)            # one row per candidate, by query then v
         jj = segments[np.repeat(first, n) + (np.arange(qq.size) - np.repeat(np.cumsum(n) - n, n))]
+        rq = row[qq]
+        keep = (lo_b[rq, jj] <= yq[qq]) & (hi_b[rq, jj] >= yq[qq])
+        qq, jj = qq[keep], jj[keep]
         iq = i[qq]
-        keep = (lo_b[iq, jj] <= yq[qq]) & (hi_b[iq, jj] >= yq[qq])
-        qq, jj, iq = qq[keep], jj[keep], iq[keep]
         if qq.size == 0:
             continue
-        spow = np.stack([sig * sig * sig, sig * sig, sig, np.ones_like(sig)], axis=1)     # (q, 4)
-        flat = index.windows.reshape(-1, 4, 4)
         # Candidates come sorted by query, then by v. Look at each query's first candidate, then at
         # the next one of the queries still without a root, and so on: most roots are found at once.
         heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
         rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
-        by_rank = np.argsort(rank, kind="stable")
-        bounds = np.searchsorted(rank[by_rank], np.arange(3))
         open_ = np.ones(i.size, dtype=bool)
-        hits, hit_cwin, hit_sub, hit_f = [], [], [], []
+        hits, hit_poly, hit_sub, hit_f = [], [], [], []
         for r in range(3):                                    # the first two one by one, then all the rest
-            cand = by_rank[bounds[r]:] if r == 2 else by_rank[bounds[r]:bounds[r + 1]]
-            cand = np.sort(cand[open_[qq[cand]]]) if r == 2 else cand[open_[qq[cand]]]
+            cand = np.flatnonzero(rank >= 2 if r == 2 else rank == r)     # in query-then-v order
+            cand = cand[open_[qq[cand]]]
             if cand.size == 0:
                 break
-            cwin = np.einsum("ncp,np->nc", np.take(flat, iq[cand] * index.windows.shape[1] + jj[cand], axis=0),
-                             spow[qq[cand]])                  # (nc, 4) the columns at S
-            f = cwin @ Wsub.T - yq[qq[cand], None]            # (nc, 5) values at sub-points
+            qc = qq[cand]
+            poly = _horner_S(np.take(flat_y, iq[cand] * nj + jj[cand], axis=0), sig[qc])   # (nc, 4) in u
+            poly[:, 0] -= yq[qc]
+            f = poly @ Usub                                   # (nc, 5) values at the sub-points
             f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
             sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
             has = np.flatnonzero(sgn.any(axis=1))
             if r == 2 and has.size:                           # in query-then-v order: each query's first
-                has = has[np.r_[True, qq[cand[has]][1:] != qq[cand[has]][:-1]]]
-            open_[qq[cand[has]]] = False
+                has = has[np.r_[True, qc[has][1:] != qc[has][:-1]]]
+            open_[qc[has]] = False
             first_sub = np.argmax(sgn[has], axis=1)
             hits.append(cand[has])
-            hit_cwin.append(cwin[has])
+            hit_poly.append(poly[has])
             hit_sub.append(first_sub)
             hit_f.append(f[has, first_sub])
         if not hits:
@@ -200,25 +268,29 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
         sel = np.concatenate(hits)
         if sel.size == 0:
             continue
-        cwin, first_sub, f_lo = np.concatenate(hit_cwin), np.concatenate(hit_sub), np.concatenate(hit_f)
-        q, j, b = qq[sel], jj[sel], first_sub
-        poly = cwin @ UNIFORM                            # (r, 4) power coefficients in u
-        poly[:, 0] -= yq[q]
+        poly, b, f_lo = np.concatenate(hit_poly), np.concatenate(hit_sub), np.concatenate(hit_f)
+        q, j = qq[sel], jj[sel]
         u = _first_root(poly, sub[b], sub[b + 1], f_lo)
         v_out[c0 + q] = j + u
         if jet:
-            A = patch.A[iq[sel, None], j[:, None] + np.arange(4)]   # (r, 4 cols, 4 powers, 2)
-            ss = sig[q, None, None]
-            c0_ = ((A[:, :, 0] * ss + A[:, :, 1]) * ss + A[:, :, 2]) * ss + A[:, :, 3]
-            w0 = uniform_weights(u)
+            rows = iq[sel] * nj + j
+            s_ = sig[q]
+            U0 = np.stack([np.ones_like(u), u, u * u, u * u * u], axis=1)
             J = np.full((q.size, 2, 2, 2), np.nan)
-            J[:, 0, 0] = np.einsum("ra,rac->rc", w0, c0_)
+            Gy, Gz = np.take(flat_y, rows, axis=0), np.take(flat_z, rows, axis=0)
+            Py, Pz = _horner_S(Gy, s_), _horner_S(Gz, s_)
+            J[:, 0, 0, 0] = np.einsum("ra,ra->r", Py, U0)
+            J[:, 0, 0, 1] = np.einsum("ra,ra->r", Pz, U0)
             if jet > 1:
-                c1_ = (3 * A[:, :, 0] * ss + 2 * A[:, :, 1]) * ss + A[:, :, 2]
-                w1 = uniform_weights(u, 1)
-                J[:, 1, 0] = np.einsum("ra,rac->rc", w1, c0_)
-                J[:, 0, 1] = np.einsum("ra,rac->rc", w0, c1_)
-                J[:, 1, 1] = np.einsum("ra,rac->rc", w1, c1_)
+                U1 = np.stack([np.zeros_like(u), np.ones_like(u), 2 * u, 3 * u * u], axis=1)
+                sc = s_[:, None]
+                Dy, Dz = ((3 * G[:, 0] * sc + 2 * G[:, 1]) * sc + G[:, 2] for G in (Gy, Gz))   # ∂/∂S
+                for a, (Y, Z) in ((0, (Py, Pz)), (1, (Dy, Dz))):   # a: derivatives in S
+                    for d, W in ((0, U0), (1, U1)):                 # d: derivatives in v
+                        if a == d == 0:
+                            continue
+                        J[:, d, a, 0] = np.einsum("ra,ra->r", Y, W)
+                        J[:, d, a, 1] = np.einsum("ra,ra->r", Z, W)
             J_out[c0 + q] = J
     return v_out, J_out
 
