@@ -487,6 +487,22 @@ def test_locus_agrees_with_brute_force_on_uk_interrupt(S):
         assert abs(a.x - b.x) < 1e-4 and abs(a.y - b.y) < 1e-4 and abs(a.gap - b.gap) < 0.05e-6
 
 
+@pytest.mark.parametrize("S, shift", [(-0.961738, 0.003), (0.369951, -0.003)])
+def test_brute_force_with_a_coarse_stencil_reports_each_contact_once(S, shift):
+    """A patch stretched along x is a flat valley of the gap: a coarse stencil stops at two places in it.
+
+    (Before, the brute force listed such a contact twice at tol = 20 µm, the
+    benchmark's setting; the locus search never did.)
+    """
+    surf = contact_surface("uk_interrupt_v2.slcs")
+    wheel = s1002()
+    fast = first_touch(surf, wheel, S, shift)
+    slow = first_touch_brute(surf, wheel, S, shift, tol=2e-5)
+    assert fast.n_contacts == slow.n_contacts
+    for a, b in zip(fast.contacts, slow.contacts):
+        assert abs(a.y - b.y) < 1e-4 and abs(a.gap - b.gap) < 0.05e-6
+
+
 def test_docstring_example_runs():
     import doctest
 

@@ -83,7 +83,7 @@ def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=No
     for o in order:
         if g_c[o] - g_min > near:
             continue
-        if any(abs(s_c[o] - s_c[c]) < 1e-5 and abs(phi_c[o] - phi_c[c]) < 1e-5 for c in chosen):
+        if any(_same_valley(pl, s_c[o], phi_c[o], g_c[o], s_c[c], phi_c[c], g_c[c]) for c in chosen):
             continue
         chosen.append(int(o))
     p = np.zeros(len(chosen), dtype=int)
@@ -92,6 +92,20 @@ def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=No
     contacts = [_contact(pl, 0, k, s_c[chosen], geo, None, ev, g_min) for k in range(len(chosen))]
     return FirstTouch(dz=-g_min, contacts=contacts, S=float(S[0]), shift=float(y[0]), roll=float(roll[0]),
                       yaw=float(yaw[0]), pivot_y=float(pivot[0]) if given else None, near=near)
+
+
+def _same_valley(pl, s1, p1, g1, s2, p2, g2, n=9):
+    """Whether two refined minima are one: no hump of the gap on the straight path between them.
+
+    On a long, flat valley of G (a patch stretched along x) the stencil
+    search stops wherever G is flat to its tolerance, so two mesh minima of
+    one contact can end some way apart; two contacts have a ridge between them.
+    """
+    if abs(s1 - s2) < 1e-9 and abs(p1 - p2) < 1e-12:
+        return True
+    w = np.linspace(0.0, 1.0, n)[1:-1]
+    G = _gap(pl, s1 + w * (s2 - s1), p1 + w * (p2 - p1))
+    return bool(np.all(np.isfinite(G)) and G.max() <= max(g1, g2) + 1e-9)
 
 
 def _gap(pl, s, phi):
