@@ -141,6 +141,23 @@ def pytest_terminal_summary(terminalreporter):
 # --------------------------------------------------------------------------- server
 
 
+def _wait_for(proc, server, name, answers):
+    """Poll ``answers()`` until it is true; fail with the server's log if it exits or stays silent."""
+    deadline = time.monotonic() + SERVER_START_TIMEOUT
+    while True:
+        if proc.poll() is not None:
+            pytest.fail(f"{name} exited with code {proc.returncode}:\n{server.log_tail()}")
+        try:
+            if answers():
+                return
+        except (urllib.error.URLError, OSError, ValueError):
+            pass
+        if time.monotonic() > deadline:
+            pytest.fail(f"{name} did not answer on {server.url} within "
+                        f"{SERVER_START_TIMEOUT:.0f} s:\n{server.log_tail()}")
+        time.sleep(0.1)
+
+
 def _free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -182,21 +199,12 @@ def voila_server(tmp_path_factory) -> VoilaServer:
         proc = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=out, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True)
     server = VoilaServer(url=f"http://127.0.0.1:{port}", log=log)
+    def answers():
+        with urllib.request.urlopen(server.url + "/", timeout=2) as r:
+            return r.status == 200
+
     try:
-        deadline = time.monotonic() + SERVER_START_TIMEOUT
-        while True:
-            if proc.poll() is not None:
-                pytest.fail(f"Voilà exited with code {proc.returncode}:\n{server.log_tail()}")
-            try:
-                with urllib.request.urlopen(server.url + "/", timeout=2) as r:
-                    if r.status == 200:
-                        break
-            except (urllib.error.URLError, OSError):
-                pass
-            if time.monotonic() > deadline:
-                pytest.fail(f"Voilà did not answer on {server.url} within "
-                            f"{SERVER_START_TIMEOUT:.0f} s:\n{server.log_tail()}")
-            time.sleep(0.1)
+        _wait_for(proc, server, "Voilà", answers)
         yield server
     finally:
         _stop(proc)          # Voilà and its kernels share one process group
@@ -297,20 +305,12 @@ def lab_server(tmp_path_factory) -> LabServer:
         proc = subprocess.Popen(cmd, cwd=root, env=env, stdout=out, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True)
     server = LabServer(url=f"http://127.0.0.1:{port}", token=token, root=root, log=log)
+    def answers():
+        server.api("status")
+        return True
+
     try:
-        deadline = time.monotonic() + SERVER_START_TIMEOUT
-        while True:
-            if proc.poll() is not None:
-                pytest.fail(f"JupyterLab exited with code {proc.returncode}:\n{server.log_tail()}")
-            try:
-                server.api("status")
-                break
-            except (urllib.error.URLError, OSError, ValueError):
-                pass
-            if time.monotonic() > deadline:
-                pytest.fail(f"JupyterLab did not answer on {server.url} within "
-                            f"{SERVER_START_TIMEOUT:.0f} s:\n{server.log_tail()}")
-            time.sleep(0.1)
+        _wait_for(proc, server, "JupyterLab", answers)
         yield server
     finally:
         _stop(proc)
