@@ -607,7 +607,12 @@ def _check_pattern(pattern, where):
     return signs
 
 
-def _check_points(y, z, where):
+def profile_points(y, z, where, noun="point"):
+    """y and z (m) as float arrays of one dimension and equal length, every value finite.
+
+    Raises :class:`~switchsurf.errors.ProfileError` (with ``where``: the
+    section's label, source and S) naming the first bad ``noun`` otherwise.
+    """
     y = np.asarray(y, dtype=float)
     z = np.asarray(z, dtype=float)
     if y.ndim != 1 or z.shape != y.shape:
@@ -616,9 +621,14 @@ def _check_points(y, z, where):
     bad = ~(np.isfinite(y) & np.isfinite(z))
     if bad.any():
         i = int(np.argmax(bad))
-        raise ProfileError(f"point {i} is not finite (y = {y[i]!r}, z = {z[i]!r}); "
-                           f"{int(bad.sum())} point(s) hold NaN or infinity", **where,
-                           fix="remove or repair those points")
+        raise ProfileError(f"{noun} {i} is not finite (y = {y[i]!r}, z = {z[i]!r}); "
+                           f"{int(bad.sum())} {noun}(s) hold NaN or infinity", **where,
+                           fix=f"remove or repair those {noun}s")
+    return y, z
+
+
+def _check_points(y, z, where):
+    y, z = profile_points(y, z, where)
     same = (np.diff(y) == 0) & (np.diff(z) == 0)
     if same.any():
         i = int(np.argmax(same))

@@ -51,7 +51,7 @@ import numpy as np
 from .errors import DomainError, ProfileError, SegmentationError
 from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, Segmentation, segment_name,
                        segment_profile)
-from .pattern import DEFAULT_MIN_TURN, segment_by_pattern
+from .pattern import DEFAULT_MIN_TURN, profile_points, segment_by_pattern
 from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
 __all__ = ["ProfileSection", "CURVES", "SEGMENTATIONS", "gcv_lam"]
@@ -177,22 +177,12 @@ class ProfileSection:
             raise ProfileError(f"curve must be 'left', 'right' or None, not {curve!r}", **where,
                                fix="name the track curve (rail) the section belongs to")
         self.curve = curve
-        y = np.asarray(y, dtype=float)
-        z = np.asarray(z, dtype=float)
-        if y.ndim != 1 or z.shape != y.shape:
-            raise ProfileError(f"y and z must be one-dimensional and of equal length, got shapes "
-                               f"{y.shape} and {z.shape}", **where, fix="give one z per y")
+        y, z = profile_points(y, z, where, noun="node")
         if y.size < MIN_NODES[spline]:
             raise ProfileError(
                 f"{y.size} nodes are too few for a {spline!r} spline, which needs at least "
                 f"{MIN_NODES[spline]}", **where,
                 fix="measure more points or choose a kind that needs fewer, such as 'pchip' or 'linear'")
-        bad = ~(np.isfinite(y) & np.isfinite(z))
-        if bad.any():
-            i = int(np.argmax(bad))
-            raise ProfileError(f"node {i} is not finite (y = {y[i]!r}, z = {z[i]!r}); "
-                               f"{int(bad.sum())} node(s) hold NaN or infinity", **where,
-                               fix="remove or repair those nodes")
         dy = np.diff(y)
         if np.any(dy <= 0):
             i = int(np.argmax(dy <= 0))
