@@ -199,15 +199,18 @@ def read_slcs(path):
         if u_intpol not in (1, 2):
             raise DataFormatError(f"{p}INTPOL = {u_intpol} must be 1 (interpolate) or 2 (approximate)",
                                   file=path, line=ln)
+    def record(k, kind, fix):
+        """The k-th slice's record of ``kind``: (line, text, leading numbers)."""
+        if pos >= len(recs):
+            raise DataFormatError(f"NSLC = {nslc} but the file ends after {k} {kind} record(s)",
+                                  file=path, line=len(lines), section=k, fix=fix)
+        ln, text = recs[pos]
+        return ln, text, _leading_numbers(text)
+
     u_slc, files, slice_lines = [], [], []
     for k in range(nslc):
-        if pos >= len(recs):
-            raise DataFormatError(f"NSLC = {nslc} but the file ends after {k} slice record(s)",
-                                  file=path, line=len(lines), section=k,
-                                  fix="make NSLC equal to the number of 'position file' lines")
-        ln, text = recs[pos]
+        ln, text, vals = record(k, "slice", "make NSLC equal to the number of 'position file' lines")
         name = _parse_name(text)
-        vals = _leading_numbers(text)
         if name is None or not vals:
             raise DataFormatError(f"NSLC = {nslc} but slice record {k + 1} is {text!r}, "
                                   "not 'position profile-file'", file=path, line=ln, section=k,
@@ -241,12 +244,7 @@ def read_slcs(path):
     if nfeat > 1:
         feats, flines = [], []
         for k in range(nslc):
-            if pos >= len(recs):
-                raise DataFormatError(f"NSLC = {nslc} but the file ends after {k} feature record(s)",
-                                      file=path, line=len(lines), section=k,
-                                      fix="give one 'position S_F(1..NFEAT)' line per slice")
-            ln, text = recs[pos]
-            vals = _leading_numbers(text)
+            ln, text, vals = record(k, "feature", "give one 'position S_F(1..NFEAT)' line per slice")
             if "'" in text or '"' in text:
                 raise DataFormatError(f"NSLC = {nslc} but there are more 'position file' records "
                                       f"({text!r})", file=path, line=ln,
