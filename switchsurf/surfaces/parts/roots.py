@@ -125,9 +125,17 @@ def patch_bounds(patch, n_sub=1, y_poly=None):
             B = (L[:, m, None] @ C).reshape(K, nj, 16)                  # (K, nj, 4 b × 4 c)
             lo[:, m], hi[:, m] = _tree(np.minimum, B), _tree(np.maximum, B)
     lo, hi = lo.reshape(K * n_sub, nj), hi.reshape(K * n_sub, nj)
+    # The bound is exact at a corner (a profile's end point is a Bernstein coefficient), where the
+    # products above and the evaluation of y may round apart: widen by far more than that rounding.
+    pad = BOUND_PAD * (1.0 + np.maximum(np.abs(lo), np.abs(hi)))
+    lo, hi = lo - pad, hi + pad
     d = patch.defined
     ok = np.repeat(d[:, :nj] & d[:, 1:nj + 1] & d[:, 2:nj + 2] & d[:, 3:nj + 3], n_sub, axis=0)
     return np.where(ok, lo, np.inf), np.where(ok, hi, -np.inf)
+
+
+#: Relative widening of the patch bounds (m per m), against rounding.
+BOUND_PAD = 1e-12
 
 
 def _tree(op, B):
