@@ -188,7 +188,7 @@ def test_switchsurface_page_lists_its_methods_with_their_parameters(site_page, s
     # a method page with its numpydoc sections, as a reader sees it
     page = site_page("reference/generated/switchsurf.SwitchSurface.height.html")
     signature = page.locator("dt.sig").first.inner_text()
-    assert re.search(r"height\(S,\s*y\)", signature), signature
+    assert re.search(r"height\(S,\s*y,\s*\*,\s*gradient=False\)", signature), signature
     fields = page.locator("dl.field-list").first.inner_text()
     assert re.search(r"Parameters:?\s+S, y\s*:?\s*array_like", fields), fields
     assert "Returns" in fields
