@@ -285,13 +285,15 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
             s_ = sig[q]
             U0 = np.stack([np.ones_like(u), u, u * u, u * u * u], axis=1)
             J = np.full((q.size, 2, 2, 2), np.nan)
-            Gy, Gz = np.take(flat_y, rows, axis=0), np.take(flat_z, rows, axis=0)
-            Py, Pz = _horner_S(Gy, s_), _horner_S(Gz, s_)
+            Gz = np.take(flat_z, rows, axis=0)
+            Py, Pz = poly.copy(), _horner_S(Gz, s_)
+            Py[:, 0] += yq[q]                                 # y's cubic in u at S, as found above
             J[:, 0, 0, 0] = np.einsum("ra,ra->r", Py, U0)
             J[:, 0, 0, 1] = np.einsum("ra,ra->r", Pz, U0)
             if jet > 1:
                 U1 = np.stack([np.zeros_like(u), np.ones_like(u), 2 * u, 3 * u * u], axis=1)
                 sc = s_[:, None]
+                Gy = np.take(flat_y, rows, axis=0)
                 Dy, Dz = ((3 * G[:, 0] * sc + 2 * G[:, 1]) * sc + G[:, 2] for G in (Gy, Gz))   # ∂/∂S
                 for a, (Y, Z) in ((0, (Py, Pz)), (1, (Dy, Dz))):   # a: derivatives in S
                     for d, W in ((0, U0), (1, U1)):                 # d: derivatives in v
