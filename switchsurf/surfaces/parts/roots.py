@@ -53,8 +53,8 @@ class HeightIndex:
         For piece i and segment j, y and z as polynomials in (σ, u):
         ``[i, j, p, a]`` is the coefficient of σ^(3−p)·u^a (σ = S − knot_i,
         u = v − j), so one gather of 16 numbers gives a candidate's cubic in
-        u at any S. Together 256 bytes per patch (about 46 MB for the
-        148-slice UK crossing).
+        u at any S. Together 256 bytes per patch (about 23 MB for the
+        148-slice UK crossing, of the whole index's 36 MB).
     """
 
     lo: np.ndarray
