@@ -10,26 +10,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["SMOOTHING_LAM", "demo_switch", "demo_surface", "profile_overshoot", "noisy_section",
+from ..surfaces.geometry import angle_between
+
+__all__ = ["SMOOTHING_LAM", "profile_overshoot", "noisy_section",
            "compare_segmentations", "with_kind",
-           "normal_angle", "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
+           "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
            "format_choice_row", "CHOICE_HEADER", "GapFunction", "gap_function", "contact_transfers",
            "transfer_position"]
-
-
-def demo_switch():
-    """(track, sections) of the bundled demo switch: :func:`switchsurf.course.demo.load`."""
-    from . import demo
-
-    return demo.load()
-
-
-def demo_surface(**options):
-    """The demo switch surface on the right rail: ``SwitchSurface(track.right, sections, **options)``."""
-    from ..surfaces.thesis import SwitchSurface
-
-    track, sections = demo_switch()
-    return SwitchSurface(track.right, sections, **options)
 
 
 #: Smoothing parameter (m³) of a ``smoothing`` profile in the course's comparisons:
@@ -37,8 +24,6 @@ def demo_surface(**options):
 #: at three segments; even so, z(y) misses the steep gauge corner of the blade by a
 #: fraction of a millimetre, where z' is large and the ∫z''² penalty dominates. Fixed,
 #: so that the comparison is of the spline, not of a parameter search.
-
-
 SMOOTHING_LAM = 1e-11
 
 
@@ -176,10 +161,6 @@ def with_kind(sections, kind, lam=None):
     return [s if s.spline == kind else s.with_spline(kind) for s in sections]
 
 
-def normal_angle(a, b):
-    return np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.einsum("...i,...i->...", a, b))
-
-
 def spline_choice_numbers(curve, sections, profile="cubic", longitudinal="cubic",
                           parameterisation="y-linear", *, reference=None, n_t=9, n_between=4,
                           lam=1e-8):
@@ -254,7 +235,7 @@ def spline_choice_numbers(curve, sections, profile="cubic", longitudinal="cubic"
     Sa, Sb = S_k[1:-1] - eps, S_k[1:-1] + eps
     na = surf.normal(seg, t[None, :, None], Sa[None, None, :])
     nb = surf.normal(seg, t[None, :, None], Sb[None, None, :])
-    out["normal_jump"] = float(np.max(normal_angle(na, nb)))
+    out["normal_jump"] = float(np.max(angle_between(na, nb)))
     # compare with the reference at the same (S, y): inside both surfaces' lateral extent
     S_all = np.union1d(S_in, S_k[1:-1])
     b1, b2 = surf.segment_boundaries(S_all), reference.segment_boundaries(S_all)
@@ -265,7 +246,7 @@ def spline_choice_numbers(curve, sections, profile="cubic", longitudinal="cubic"
     SS = np.broadcast_to(S_all[:, None], Y.shape)
     sg1, t1 = surf.locate(SS, Y)
     sg2, t2 = reference.locate(SS, Y)
-    out["normal_change"] = float(np.max(normal_angle(surf.normal(sg1, t1, SS), reference.normal(sg2, t2, SS))))
+    out["normal_change"] = float(np.max(angle_between(surf.normal(sg1, t1, SS), reference.normal(sg2, t2, SS))))
     out["height_change"] = float(np.max(np.abs(surf.height(SS, Y) - reference.height(SS, Y))))
     k1 = surf.principal_curvatures(sg1, t1, SS)[0]
     k2 = reference.principal_curvatures(sg2, t2, SS)[0]

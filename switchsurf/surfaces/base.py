@@ -510,9 +510,7 @@ class RunningSurface:
         seg = np.concatenate([np.repeat(np.arange(m - 1), S.size), np.repeat(np.arange(1, m), S.size)])
         t = np.concatenate([np.ones((m - 1) * S.size), np.zeros((m - 1) * S.size)])
         n = self.normal(seg, t, np.tile(S, 2 * (m - 1))).reshape(2, m - 1, S.size, 3)
-        cos = np.einsum("jsi,jsi->js", n[0], n[1])
-        sin = np.linalg.norm(np.cross(n[0], n[1]), axis=-1)
-        return S, np.arctan2(sin, cos)
+        return S, geo.angle_between(n[0], n[1])
 
     def max_crease(self, S=None):
         """Largest join crease: (angle in rad, join number, S in m).

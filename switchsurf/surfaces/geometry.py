@@ -16,7 +16,7 @@ import numpy as np
 
 from ..rotation import rotation_matrix
 
-__all__ = ["track_jets", "slice_track", "global_derivatives", "principal_curvatures"]
+__all__ = ["track_jets", "slice_track", "global_derivatives", "principal_curvatures", "angle_between"]
 
 
 def track_jets(curve, S, nd):
@@ -151,3 +151,12 @@ def principal_curvatures(rt, rs, rtt, rtS, rSS, n):
         d = a[:, None] * rt + b[:, None] * rs
         dirs[:, i] = d / np.linalg.norm(d, axis=-1, keepdims=True)
     return kappa, dirs
+
+
+def angle_between(a, b):
+    """Angle (rad, in [0, π]) between the vectors ``a`` and ``b``, shape (..., 3) each: shape (...).
+
+    atan2(|a × b|, a · b), accurate at small and near-π angles alike (unlike arccos of the dot
+    product); ``a`` and ``b`` need not be unit vectors.
+    """
+    return np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.einsum("...i,...i->...", a, b))
