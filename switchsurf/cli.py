@@ -34,16 +34,39 @@ def _write(args, mesh):
     args.progress(1, 1, f"writing {args.out}")
 
 
+def _check_mesh_out(path):
+    """Refuse an output file whose extension names no mesh format, before any work is done."""
+    from .export import MESH_FORMATS
+
+    if pathlib.Path(path).suffix.lower() not in MESH_FORMATS:
+        raise SwitchSurfError(f"cannot tell the mesh format from {path!r}",
+                              fix="name the output file .obj, .vtk or .csv")
+
+
+def _slices_surface(args, path, longitudinal, **options):
+    """(PartsSurface, where) of a .slcs file, on ``--track``'s curve or the straight reference line."""
+    from .io.slcs import surface_from_slices
+
+    if args.curve and not args.track:
+        raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
+                              fix="give --track TRACK, or drop --curve to use the straight reference line")
+    curve, where = None, "a straight reference line"
+    if args.track:
+        from .io.track import read_track
+
+        name = args.curve or args.side
+        curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
+    surface = surface_from_slices(path, curve=curve, side=args.side,
+                                  longitudinal=None if longitudinal == "auto" else longitudinal,
+                                  profile_scale=args.profile_scale, progress=args.progress, **options)
+    return surface, where
+
+
 def _build(args):
     """``switchsurf build TRACK PROFILES --curve right --out FILE``: surface to a mesh file."""
-    from .export import MESH_FORMATS, surface_mesh
-    from .io.profiles import read_profiles
-    from .io.track import read_track
-    from .surfaces.thesis import SwitchSurface
+    from .export import surface_mesh
 
-    if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
-        raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
-                              fix="name the output file .obj, .vtk or .csv")
+    _check_mesh_out(args.out)
     start = time.perf_counter()
     surface, _ = _switch_surface(args, args.track, args.profiles, spline=args.profile_spline,
                                  longitudinal=args.longitudinal, parameterisation=args.parameterisation,
@@ -120,25 +143,11 @@ def _switch_surface(args, track_file, profile_file, spline="cubic", **surface_op
 
 def _build_slices(args):
     """``switchsurf build-slices FILE.slcs --out FILE [--track TRACK --curve right]``: parts mode to a mesh."""
-    from .export import MESH_FORMATS, surface_mesh
-    from .io.slcs import surface_from_slices
+    from .export import surface_mesh
 
-    if pathlib.Path(args.out).suffix.lower() not in MESH_FORMATS:
-        raise SwitchSurfError(f"cannot tell the mesh format from {args.out!r}",
-                              fix="name the output file .obj, .vtk or .csv")
-    if args.curve and not args.track:
-        raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
-                              fix="give --track TRACK, or drop --curve to use the straight reference line")
+    _check_mesh_out(args.out)
     start = time.perf_counter()
-    curve, where = None, "a straight reference line"
-    if args.track:
-        from .io.track import read_track
-
-        name = args.curve or args.side
-        curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
-    longitudinal = None if args.longitudinal == "auto" else args.longitudinal
-    surface = surface_from_slices(args.slices, curve=curve, side=args.side, longitudinal=longitudinal,
-                                  ds=args.ds_mm / 1000.0, profile_scale=args.profile_scale, progress=args.progress)
+    surface, where = _slices_surface(args, args.slices, args.longitudinal, ds=args.ds_mm / 1000.0)
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S, progress=args.progress)
     _write(args, mesh)
     angle = surface.max_crease()[0]
@@ -238,25 +247,12 @@ def _contact_surface(args):
             raise SwitchSurfError("--segmentation splits the sections of TRACK PROFILES; a slices file's parts "
                                   "are given by its feature points",
                                   fix="drop --segmentation (in Python, SliceSet.segmented() fits a pattern)")
-        if args.curve and not args.track:
-            raise SwitchSurfError("--curve names a curve of a track file, but no --track was given",
-                                  fix="give --track TRACK, or drop --curve to use the straight reference line")
         kinds = ("auto",) + LONGITUDINAL_KINDS
         longitudinal = args.longitudinal or "auto"
         if longitudinal not in kinds:
             raise SwitchSurfError(f"--longitudinal {longitudinal} is not a scheme of parts mode",
                                   fix="use one of " + ", ".join(kinds))
-        from .io.slcs import surface_from_slices
-
-        curve, where = None, "a straight reference line"
-        if args.track:
-            from .io.track import read_track
-
-            name = args.curve or args.side
-            curve, where = read_track(args.track)[name], f"the {name} curve of {args.track}"
-        surface = surface_from_slices(slices, curve=curve, side=args.side,
-                                      longitudinal=None if longitudinal == "auto" else longitudinal,
-                                      profile_scale=args.profile_scale, progress=args.progress)
+        surface, where = _slices_surface(args, slices, longitudinal)
         return surface, f"{pathlib.Path(slices).name} ({surface.slices.n_slices} slices on {where})"
     if args.track:
         raise SwitchSurfError("--track places a slices file; with TRACK PROFILES the track is the first SOURCE",
