@@ -24,6 +24,14 @@ def _axes(ax, **figure):
     return ax.figure, ax
 
 
+def _mark_sections(ax, surface, S, **style):
+    """Vertical lines at the sections' S and the end profiles' (if any) within the samples ``S`` (m)."""
+    ends = [getattr(getattr(surface, k, None), "S", None) for k in ("incoming", "outgoing")]
+    for S_k in [*surface.S_sections, *(e for e in ends if e is not None)]:
+        if S[0] <= S_k <= S[-1]:
+            ax.axvline(S_k, **style)
+
+
 class SliceView:
     """One slice of a parts-mode surface seen as a thesis-mode section, for the plots.
 
@@ -331,9 +339,8 @@ def plot_surface(surface, ax=None, *, segments=None, n_t=15, n_S=120, S=None, vi
         else:
             ax.plot_surface(SS, y, z, color=SEGMENT_COLOURS[j % len(SEGMENT_COLOURS)], alpha=0.95,
                             rstride=1, cstride=1, linewidth=0, antialiased=True, shade=True)
-    for S_k in surface.S_sections:
+    for S_k, sec in zip(surface.S_sections, sections_of(surface)):
         if grid.S[0] <= S_k <= grid.S[-1]:
-            sec = sections_of(surface)[int(np.flatnonzero(surface.S_sections == S_k)[0])]
             ends = [sec.segment_ends(j) for j in segs]
             lo, hi = min(min(e) for e in ends), max(max(e) for e in ends)
             yy = np.linspace(lo, hi, 200)
@@ -408,10 +415,7 @@ def plot_blend(surface, y, ax=None, *, n_S=600, S=None):
         if a < b and (surface.ends == "sweep" or surface.S_ends[0] <= a <= surface.S_ends[1]):
             ax.axvspan(a, b, color="0.9", zorder=0, label=label)
             label = None
-    ends = [getattr(getattr(surface, k, None), "S", None) for k in ("incoming", "outgoing")]
-    for S_k in [*surface.S_sections, *(e for e in ends if e is not None)]:
-        if S[0] <= S_k <= S[-1]:
-            ax.axvline(S_k, color="0.75", lw=0.8, zorder=0)
+    _mark_sections(ax, surface, S, color="0.75", lw=0.8, zorder=0)
     ax.set(xlabel="S (m)", ylabel="z (mm)",
            title="Height along the rail at fixed y: sections (grey lines), blends, swept ends")
     ax.grid(alpha=0.3)
@@ -711,10 +715,7 @@ def plot_toe_region(surface, *, S=None, y=None, sections_at=None):
     H = 1000 * surface.height(S[:, None], y[None, :])
     im = plan.pcolormesh(S, 1000 * y, H.T, shading="auto", cmap="terrain")
     fig.colorbar(im, ax=plan, label="z (mm)")
-    ends = [getattr(getattr(surface, k, None), "S", None) for k in ("incoming", "outgoing")]
-    for S_k in [*surface.S_sections, *(e for e in ends if e is not None)]:
-        if S[0] <= S_k <= S[-1]:
-            plan.axvline(S_k, color="k", lw=0.6, ls="--")
+    _mark_sections(plan, surface, S, color="k", lw=0.6, ls="--")
     plan.set(xlabel="S (m)", ylabel="y (mm), to the left",
              title="from above (dashed: sections and end profiles; blank: no material)")
     colours = plt.get_cmap("viridis")(np.linspace(0, 0.9, len(sections_at)))
@@ -771,12 +772,7 @@ def plot_wheel_on_rail(surface, wheel, touch, ax=None, *, margin=0.012, samples=
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(9, 3.8), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(9, 3.8), layout="constrained")
     S, y, dz = touch.S, touch.shift, touch.dz
     _rail_section(ax, surface, S, samples=samples, color="k", lw=1.3, label=f"rail at S = {S:.4f} m")
     s = np.linspace(0.0, wheel.length, 600)
@@ -823,12 +819,7 @@ def plot_gap_function(gap, touch=None, ax=None, *, near=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(9, 3.2), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(9, 3.2), layout="constrained")
     near = (touch.near if touch is not None else 5e-4) if near is None else near
     low = -gap.dz
     ax.axhspan(0, 1000 * near, color="0.92", zorder=0, label=f"within near = {1000 * near:g} mm")
@@ -919,12 +910,7 @@ def plot_contact_points(surface, scan, ax=None, *, margin=0.01, n=200, cmap="ter
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(10, 3.8), layout="constrained")
-    else:
-        fig = ax.figure
+    fig, ax = _axes(ax, figsize=(10, 3.8), layout="constrained")
     xs = np.array([c.x for t in scan.touches for c in t.contacts])
     ys = np.array([c.y for t in scan.touches for c in t.contacts])
     lo_S, hi_S = max(xs.min() - margin, surface.S_range[0]), min(xs.max() + margin, surface.S_range[1])
