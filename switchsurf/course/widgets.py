@@ -26,6 +26,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+from ipywidgets import Dropdown, FloatSlider, HBox, IntProgress, IntSlider, Label, Output, ValueWidget, VBox, fixed
 
 from ..segments import segment_name
 from .views import (show_contact, show_crossing_section, show_node_interpolation, show_profile, show_rotation,
@@ -40,13 +41,7 @@ class WidgetCallbackError(RuntimeError):
     """A widget's callback raised; the original exception is the ``__cause__``."""
 
 
-def _vbox():
-    from ipywidgets import VBox
-
-    return VBox
-
-
-class Interactive(_vbox()):
+class Interactive(VBox):
     """Controls, a callback and an output area: ``ipywidgets.interactive`` without its capture.
 
     ``Interactive(f, name=control, ...)`` calls ``f(**values)`` once at
@@ -99,8 +94,6 @@ class Interactive(_vbox()):
     """
 
     def __init__(self, f, **kwargs):
-        from ipywidgets import Output, ValueWidget, fixed
-
         controls, constants = {}, {}
         for name, value in kwargs.items():
             if isinstance(value, fixed):
@@ -299,8 +292,6 @@ def _error_output(error):
 
 def slider(value, lo, hi, step, description, readout_format=".3f"):
     """A FloatSlider that updates only on release (``continuous_update=False``)."""
-    from ipywidgets import FloatSlider
-
     return FloatSlider(value=value, min=lo, max=hi, step=step, description=description,
                        continuous_update=False, readout_format=readout_format)
 
@@ -312,15 +303,9 @@ def rotation_widget(phi=0.3, theta=0.1, psi=0.6):
         phi=slider(phi, -np.pi, np.pi, 0.01, "φ"),
         theta=slider(theta, -np.pi / 2, np.pi / 2, 0.01, "θ"),
         psi=slider(psi, -np.pi, np.pi, 0.01, "ψ"),
-        point=_fixed((0.6, 0.4, 0.3)),
-        origin=_fixed((0.5, 0.2, 0.1)),
+        point=fixed((0.6, 0.4, 0.3)),
+        origin=fixed((0.5, 0.2, 0.1)),
     )
-
-
-def _fixed(value):
-    from ipywidgets import fixed
-
-    return fixed(value)
 
 
 def track_widget(track, curve="center", S=None):
@@ -328,24 +313,20 @@ def track_widget(track, curve="center", S=None):
     lo, hi = track[curve].S_range
     return Interactive(
         show_track_frame,
-        track=_fixed(track),
+        track=fixed(track),
         S=slider((lo + hi) / 2 if S is None else S, lo, hi, 0.1, "S"),
-        curve=_fixed(curve),
+        curve=fixed(curve),
     )
 
 
 def int_slider(value, lo, hi, description, step=1):
     """An IntSlider that updates only on release (``continuous_update=False``)."""
-    from ipywidgets import IntSlider
-
     return IntSlider(value=value, min=lo, max=hi, step=step, description=description,
                      continuous_update=False)
 
 
 def dropdown(options, value, description):
     """A Dropdown; ``options`` as for ipywidgets (values, or (label, value) pairs)."""
-    from ipywidgets import Dropdown
-
     return Dropdown(options=options, value=value, description=description)
 
 
@@ -355,10 +336,10 @@ def profile_widget(sections, section=0, kind="cubic"):
 
     return Interactive(
         show_profile,
-        sections=_fixed(list(sections)),
+        sections=fixed(list(sections)),
         section=int_slider(section, 0, len(sections) - 1, "section"),
         kind=dropdown(list(SPLINE_KINDS), kind, "spline"),
-        samples=_fixed(1500),
+        samples=fixed(1500),
     )
 
 
@@ -367,15 +348,15 @@ def segments_widget(sections, section=4, noise_um=0.0, min_width_mm=1.0, curvatu
     """Controls for the section, the noise and the suppression thresholds (thesis Fig. 11)."""
     return Interactive(
         show_segments,
-        sections=_fixed(list(sections)),
+        sections=fixed(list(sections)),
         section=int_slider(section, 0, len(sections) - 1, "section"),
         noise_um=slider(noise_um, 0.0, 20.0, 0.5, "noise (µm)", ".1f"),
         min_width_mm=slider(min_width_mm, 0.0, 6.0, 0.25, "min width (mm)", ".2f"),
         curvature_threshold=slider(curvature_threshold, 0.0, 10.0, 0.5, "min |κ| (1/m)", ".1f"),
         spline=dropdown(["cubic", "smoothing"], spline, "spline"),
-        lam=_fixed(1e-8),
-        seed=_fixed(0),
-        samples=_fixed(3000),
+        lam=fixed(1e-8),
+        seed=fixed(0),
+        samples=fixed(3000),
     )
 
 
@@ -383,11 +364,11 @@ def segmentation_rules_widget(sections, truth, section=4, noise_um=10.0):
     """Controls for the section and the noise (0–20 µm): the sign rule against the pattern rule."""
     return Interactive(
         show_segmentation_rules,
-        sections=_fixed(list(sections)),
-        truth=_fixed(truth),
+        sections=fixed(list(sections)),
+        truth=fixed(truth),
         section=int_slider(section, 0, len(sections) - 1, "section"),
         noise_um=slider(noise_um, 0.0, 20.0, 0.5, "noise (µm)", ".1f"),
-        seed=_fixed(0),
+        seed=fixed(0),
     )
 
 
@@ -396,11 +377,11 @@ def node_interpolation_widget(surface, segment=0, t=0.5, S=12.0):
     lo, hi = float(surface.S_sections[0]), float(surface.S_sections[-1])
     return Interactive(
         show_node_interpolation,
-        surface=_fixed(surface),
+        surface=fixed(surface),
         segment=dropdown([(segment_name(j), j) for j in range(surface.n_segments)], segment, "segment"),
         t=slider(t, 0.0, 1.0, 0.01, "t", ".2f"),
         S=slider(S, lo, hi, 0.05, "S", ".2f"),
-        samples=_fixed(300),
+        samples=fixed(300),
     )
 
 
@@ -411,7 +392,7 @@ def surface_widget(surface, segment="all", resolution=15, view="oblique"):
     options = [(f"segment {segment_name(j)}", j) for j in range(surface.n_segments)] + [("complete surface", "all")]
     return Interactive(
         show_surface,
-        surface=_fixed(surface),
+        surface=fixed(surface),
         segment=dropdown(options, segment, "show"),
         resolution=int_slider(resolution, 4, 40, "resolution"),
         view=dropdown(list(SURFACE_VIEWS) + ["cross-section with normals"], view, "view"),
@@ -424,8 +405,8 @@ def spline_choice_widget(curve, sections, profile="cubic", longitudinal="pchip",
 
     return Interactive(
         show_spline_choice,
-        curve=_fixed(curve),
-        sections=_fixed(list(sections)),
+        curve=fixed(curve),
+        sections=fixed(list(sections)),
         profile=dropdown(list(SPLINE_KINDS), profile, "profile"),
         longitudinal=dropdown(list(SPLINE_KINDS), longitudinal, "longitudinal"),
         parameterisation=dropdown(["y-linear", "arc-length"], parameterisation, "t placed"),
@@ -458,10 +439,10 @@ def crossing_widget(surface, S=None, slices=None, step=5e-4):
     S = 0.5 * (float(S_k[0]) + float(S_k[-1])) if S is None else float(S)
     return Interactive(
         show_crossing_section,
-        surface=_fixed(surface),
+        surface=fixed(surface),
         S=slider(S, lo, hi, step, "S (m)", ".4f"),
-        slices=_fixed(slices),
-        samples=_fixed(80),
+        slices=fixed(slices),
+        samples=fixed(80),
     )
 
 
@@ -501,12 +482,12 @@ def contact_widget(surface, wheel, S=None, y=0.0, *, S_range=None, y_range=(-0.0
     digits = max(int(-np.floor(np.log10(S_step))), 0)
     return Interactive(
         show_contact,
-        surface=_fixed(surface),
-        wheel=_fixed(wheel),
+        surface=fixed(surface),
+        wheel=fixed(wheel),
         S=slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
         y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
-        near=_fixed(near),
-        ds=_fixed(1e-3),
+        near=fixed(near),
+        ds=fixed(1e-3),
     )
 
 
@@ -533,8 +514,6 @@ class ProgressBar:
     """
 
     def __init__(self, description=""):
-        from ipywidgets import HBox, IntProgress, Label
-
         self.bar = IntProgress(value=0, min=0, max=1, description=description)
         self.label = Label("")
         self.widget = HBox([self.bar, self.label])
