@@ -72,7 +72,7 @@ CHROMIUM_FLAGS = [
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
 
-SERVER_START_TIMEOUT = 60.0  # s, Voilà answering HTTP
+SERVER_START_TIMEOUT = 60.0  # s, Voilà or JupyterLab answering HTTP
 # A page is loaded once. Kernel start, every cell run and the widgets drawn
 # take 3-10 s here; a page that has not shown its widgets within this bound
 # has stalled, and the test fails with the page's screenshot and the log of
@@ -158,6 +158,14 @@ def _wait_for(proc, server, name, answers):
         time.sleep(0.1)
 
 
+def _log_tail(log: Path, n: int) -> str:
+    """The last ``n`` lines of a server's log file."""
+    try:
+        return "\n".join(log.read_text(errors="replace").splitlines()[-n:])
+    except OSError:
+        return "(no log)"
+
+
 def _free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -174,10 +182,7 @@ class VoilaServer:
         return f"{self.url}/voila/render/{rel}"
 
     def log_tail(self, n: int = 40) -> str:
-        try:
-            return "\n".join(self.log.read_text(errors="replace").splitlines()[-n:])
-        except OSError:
-            return "(no log)"
+        return _log_tail(self.log, n)
 
 
 @pytest.fixture(scope="session")
@@ -258,10 +263,7 @@ class LabServer:
             return json.load(r)
 
     def log_tail(self, n: int = 60) -> str:
-        try:
-            return "\n".join(self.log.read_text(errors="replace").splitlines()[-n:])
-        except OSError:
-            return "(no log)"
+        return _log_tail(self.log, n)
 
 
 #: JupyterLab user settings for the test: no news notification over the page,
@@ -320,20 +322,15 @@ def lab_server(tmp_path_factory) -> LabServer:
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    """Serves the site; records each request's status instead of printing it."""
+    """Serves the site without printing a line per request."""
 
     def log_message(self, format, *args):  # noqa: A002 (the base class's name)
         pass
-
-    def log_request(self, code="-", size="-"):
-        self.server.served.append((int(code) if str(code).isdigit() else code, self.path))
 
 
 @dataclass
 class SiteServer:
     url: str
-    root: Path
-    served: list
 
     def page_url(self, rel: str) -> str:
         return f"{self.url}/{rel.lstrip('/')}"
@@ -347,11 +344,10 @@ def site_server() -> SiteServer:
                     "run `make docs` first (`.ci/run` does)")
     handler = functools.partial(_QuietHandler, directory=str(SITE))
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    httpd.served = []
     thread = threading.Thread(target=httpd.serve_forever, name="site-server", daemon=True)
     thread.start()
     try:
-        yield SiteServer(url=f"http://127.0.0.1:{httpd.server_address[1]}", root=SITE, served=httpd.served)
+        yield SiteServer(url=f"http://127.0.0.1:{httpd.server_address[1]}")
     finally:
         httpd.shutdown()
         httpd.server_close()
