@@ -1,7 +1,7 @@
 """Sphinx configuration of switchsurf's documentation site.
 
 ``make docs`` builds it into ``docs/_build/html`` with warnings as errors.
-Besides the settings, this file does five things at build time (each said
+Besides the settings, this file does six things at build time (each said
 once here, used by every build, whether started by ``make docs`` or by
 ``sphinx-build`` directly):
 
@@ -17,7 +17,9 @@ once here, used by every build, whether started by ``make docs`` or by
 4. keeps ``|x|`` in docstrings as text (a norm, not a substitution);
 5. checks that every name of ``switchsurf.__all__`` and every public module
    has its page, and that every widget a notebook shows carries its static
-   snapshot (``switchsurf.course.widgets.Interactive``).
+   snapshot (``switchsurf.course.widgets.Interactive``);
+6. leaves the widgets' saved state out of the pages, which show the
+   snapshots instead.
 """
 
 from __future__ import annotations

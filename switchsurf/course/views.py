@@ -344,9 +344,11 @@ def show_node_interpolation(surface, segment=0, t=0.5, S=12.0, samples=300):
     y_k(t) = (1 − t)·y_start,k + t·y_end,k and z_k(t) = z_k(y_k(t)) (solid);
     splines in S through (S_k, y_k(t)) and (S_k, z_k(t)) of the surface's
     longitudinal kind; and their value at S, the interpolated point (hollow).
-    The construction is done here literally, from the sections and
-    :func:`switchsurf.splines.make_spline`; the surface's own
-    ``local_point`` is the same number by a faster road.
+    The construction is done here literally with
+    :func:`switchsurf.splines.make_spline`, from the sections' own points
+    under ``y-linear`` (under ``arc-length`` the nodes come from the
+    surface's ``local_point`` at the sections); the surface's own
+    ``local_point`` at S is the same number by a faster road.
 
     Parameters
     ----------
