@@ -304,13 +304,27 @@ def test_ban_offsets_columns_and_counts(tmp_path):
     assert exc.value.line == 4
 
 
+def test_ban_line_too_short_for_its_columns_names_file_and_line(tmp_path):
+    p = tmp_path / "a.ban"
+    p.write_text("ColumnDef=I,J,X,Y\n\n1 2 3 4\n1 2\n")
+    with pytest.raises(DataFormatError, match="2 numbers, ColumnDef I,J,X,Y needs 4") as exc:
+        miniprof.read_ban(p)
+    assert (exc.value.file, exc.value.line) == (str(p), 4) and exc.value.fix
+    p.write_text("ColumnDef=X,Y,Flag\n\n1 10\n2 20\n")       # columns after X and Y may be missing
+    np.testing.assert_array_equal(miniprof.read_ban(p).y, [1.0, 2.0])
+    p.write_text("ColumnDef=A,B\n\n1 10\n")
+    with pytest.raises(DataFormatError, match="no X and Y column") as exc:
+        miniprof.read_ban(p)
+    assert exc.value.line == 1
+
+
 # ------------------------------------------------------------------ plain text
 
 def test_txt_in_metres_is_detected_and_reported():
     d = contact_dir()
     f = d / "uk_crossing" / "Crossing_41.txt"
     raw = np.loadtxt(f)
-    with pytest.warns(SwitchSurfWarning, match="read as metres"):
+    with pytest.warns(SwitchSurfWarning, match=r"read as metres \(pass scale= to override\)"):
         t = plain.read_txt(f)
     np.testing.assert_array_equal(t.y, raw[:, 0] * 1000)
     assert t.scale == 1000.0

@@ -47,9 +47,10 @@ def read_ban(path, *, mirror_y=False):
     """
     path = os.fspath(path)
     lines = _read_lines(path, "MiniProf profile file")
-    header, cols = {}, ["X", "Y"]
+    header, cols, cols_line = {}, ["X", "Y"], None
     pts, lns, flags = [], [], []
     in_header = True
+    ix = iy = None  # positions of X and Y in ColumnDef, fixed once the data begin
     for ln, raw in enumerate(lines, start=1):
         text = raw.strip()
         if not text:
@@ -66,20 +67,23 @@ def read_ban(path, *, mirror_y=False):
             key, value = key.strip(), value.strip()
             header[key] = value
             if key == "ColumnDef" and value:
-                cols = [c.strip() for c in value.split(",")]
+                cols, cols_line = [c.strip() for c in value.split(",")], ln
             continue
         if "=" in text:
             raise DataFormatError(f"header line {text!r} after the data began", file=path, line=ln,
                                   fix="MiniProf headers come first, then a blank line, then the points")
         in_header = False
+        if ix is None:
+            try:
+                ix, iy = cols.index("X"), cols.index("Y")
+            except ValueError:
+                raise DataFormatError(f"ColumnDef {','.join(cols)} has no X and Y column", file=path,
+                                      line=cols_line, fix="name the lateral column X and the vertical one Y") from None
         vals = _leading_numbers(text)
-        if len(vals) < min(len(cols), 2) or len(vals) < 2:
-            raise DataFormatError(f"data line has {len(vals)} numbers, ColumnDef {','.join(cols)} needs {len(cols)}",
-                                  file=path, line=ln)
-        try:
-            ix, iy = cols.index("X"), cols.index("Y")
-        except ValueError:
-            raise DataFormatError(f"ColumnDef {','.join(cols)} has no X and Y column", file=path) from None
+        if len(vals) <= max(ix, iy):
+            raise DataFormatError(f"data line has {len(vals)} numbers, ColumnDef {','.join(cols)} needs "
+                                  f"{max(ix, iy) + 1} to reach columns X and Y", file=path, line=ln,
+                                  fix="give every point line the columns ColumnDef names, or correct ColumnDef")
         pts.append((vals[ix], vals[iy]))
         lns.append(ln)
         flags.append(flag)

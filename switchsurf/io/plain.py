@@ -67,7 +67,7 @@ def read_txt(path, *, scale=None, warn=True):
             scale = 1000.0
             if warn:
                 warnings.warn(f"{path}: no unit in a plain-text profile and every coordinate within ±1: "
-                              "read as metres (pass profile_scale= to override)", SwitchSurfWarning,
+                              "read as metres (pass scale= to override)", SwitchSurfWarning,
                               stacklevel=2)
         else:
             scale = 1.0
