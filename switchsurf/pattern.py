@@ -610,8 +610,10 @@ def _check_pattern(pattern, where):
 def profile_points(y, z, where, noun="point"):
     """y and z (m) as float arrays of one dimension and equal length, every value finite.
 
-    Raises :class:`~switchsurf.errors.ProfileError` (with ``where``: the
-    section's label, source and S) naming the first bad ``noun`` otherwise.
+    Raises :class:`~switchsurf.errors.ProfileError` (with ``where``: any of
+    ``file``, ``line``, ``section`` and ``S``; a
+    :class:`~switchsurf.profile.ProfileSection` passes its source's file and
+    line, its label and S) naming the first bad ``noun`` otherwise.
     """
     y = np.asarray(y, dtype=float)
     z = np.asarray(z, dtype=float)

@@ -51,7 +51,7 @@ import numpy as np
 from .errors import DomainError, ProfileError, SegmentationError
 from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, Segmentation, segment_name,
                        segment_profile)
-from .pattern import DEFAULT_MIN_TURN, profile_points, segment_by_pattern
+from .pattern import DEFAULT_MIN_TURN, _check_pattern, _readonly, profile_points, segment_by_pattern
 from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
 __all__ = ["ProfileSection", "CURVES", "SEGMENTATIONS", "gcv_lam"]
@@ -63,10 +63,15 @@ CURVES = ("left", "right")
 SEGMENTATIONS = ("sign", "pattern")
 
 
-def _readonly(a):
-    a = np.array(a, dtype=float)
-    a.flags.writeable = False
-    return a
+def _source_where(source):
+    """``file`` and ``line`` of a section's ``source`` (``"path:line"``, or just a path), for messages."""
+    if source is None:
+        return {}
+    text = str(source)
+    file, colon, line = text.rpartition(":")
+    if colon and file and line.isdigit():
+        return dict(file=file, line=int(line))
+    return dict(file=text)
 
 
 class ProfileSection:
@@ -123,7 +128,8 @@ class ProfileSection:
     label : int or str, optional
         Name of the section in messages (the section id of a file).
     source : str, optional
-        Where the section came from, e.g. ``"file.csv:12"``, for messages.
+        Where the section came from, e.g. ``"file.csv:12"``, for messages:
+        they name the file and, after a final ``:``, the line.
 
     Attributes
     ----------
@@ -148,7 +154,11 @@ class ProfileSection:
         Unsorted or duplicate y, too few nodes for the kind, NaN or infinity,
         mismatched lengths, unknown kind or curve, ``lam`` out of range or
         given to a kind that does not use it, bad breakpoints or thresholds.
-        The message names the section and S.
+        The message names the section and S, and the file and line of
+        ``source``.
+    SegmentationError
+        ``segmentation="pattern"`` with a pattern that is empty, holds values
+        other than +1 and -1 or does not alternate.
 
     Notes
     -----
@@ -162,7 +172,7 @@ class ProfileSection:
                  label=None, source=None):
         self.label = label
         self.source = source
-        where = dict(section=label, S=None)
+        where = dict(_source_where(source), section=label, S=None)
         if not isinstance(S, numbers.Real) and not (np.ndim(S) == 0 and np.isreal(S)):
             raise ProfileError(f"S must be a number (m), not {S!r}", **where)
         S = float(S)
@@ -226,7 +236,8 @@ class ProfileSection:
             raise ProfileError("pattern, min_turn and force apply only to segmentation='pattern'", **where,
                                fix="drop them, or choose segmentation='pattern'")
         self.segmentation_rule = segmentation
-        self.pattern = None if segmentation == "sign" else tuple(int(p) for p in (pattern or (-1, 1, -1)))
+        self.pattern = None if segmentation == "sign" else tuple(
+            _check_pattern((-1, 1, -1) if pattern is None else pattern, where))
         self.min_turn = None if segmentation == "sign" else (DEFAULT_MIN_TURN if min_turn is None else min_turn)
         self.force = bool(force)
 

@@ -233,3 +233,28 @@ def test_linear_profile_cannot_be_segmented_by_curvature():
         sec.breakpoints
     assert "zero everywhere" in str(info.value) and "breakpoints=" in str(info.value)
     assert ProfileSection(1.0, Y, Z, "linear", breakpoints=[0.0]).n_segments == 2
+
+
+def test_pattern_is_checked_and_kept_as_signs():
+    sec = ProfileSection(1.0, Y, Z, segmentation="pattern", pattern=np.array([-1, 1, -1]), label=6)
+    assert sec.pattern == (-1, 1, -1) and all(type(p) is int for p in sec.pattern)
+    assert ProfileSection(1.0, Y, Z, segmentation="pattern").pattern == (-1, 1, -1)
+    for bad, words in [((), "empty"), ((-1, 1.5, -1), "other than \\+1 and -1"),
+                       (("a",), "not a sequence of signs"), ((-1, -1), "does not alternate")]:
+        with pytest.raises(SegmentationError, match=words) as info:
+            ProfileSection(1.0, Y, Z, segmentation="pattern", pattern=bad, label=6)
+        assert info.value.section == 6 and info.value.S == 1.0
+
+
+def test_errors_name_the_file_and_line_of_the_source():
+    z = Z.copy()
+    z[5] = np.nan
+    with pytest.raises(ProfileError) as info:
+        ProfileSection(1.5, Y, z, label=1, source="dir/sections.csv:12")
+    assert (info.value.file, info.value.line, info.value.section) == ("dir/sections.csv", 12, 1)
+    assert str(info.value).startswith("dir/sections.csv:12, section 1, S = 1.5 m: ")
+    sec = ProfileSection(1.5, Y, Z, label=1, source="C:\\data\\sections.csv", segmentation="pattern",
+                         pattern=(-1, 1, -1, 1, -1), min_turn=10.0)
+    with pytest.raises(SegmentationError) as info:
+        sec.breakpoints                                   # found lazily, still naming the file
+    assert info.value.file == "C:\\data\\sections.csv" and info.value.line is None

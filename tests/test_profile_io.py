@@ -212,3 +212,25 @@ def test_breakpoint_files_round_trip_and_name_their_faults(tmp_path):
     (tmp_path / "bad.csv").write_text("\n".join(text[:6] + [text[7], text[6]] + text[8:]) + "\n")
     with pytest.raises(DataFormatError, match=r"bad.csv:7.*out of place.*sort the rows"):
         read_breakpoints(tmp_path / "bad.csv")
+
+
+def test_lazy_segmentation_error_names_the_file_and_line(tmp_path):
+    from switchsurf import SegmentationError
+
+    path = write(tmp_path, EXAMPLE)
+    secs = read_profiles(path, spline="pchip", segmentation="pattern", pattern=(-1,), min_turn=10.0)
+    with pytest.raises(SegmentationError) as info:
+        secs[1].breakpoints
+    assert (info.value.file, info.value.line, info.value.section) == (str(path), 9, 2)
+    assert str(info.value).startswith(f"{path}:9, section 2, S = 6 m: ")
+
+
+def test_breakpoint_rows_of_a_section_interrupted_by_another(tmp_path):
+    from switchsurf.io.breakpoints import read_breakpoints
+
+    path = write(tmp_path, "# switchsurf-breakpoints v1\n# curve: right\n# units: S=m, y=mm, z=mm\n"
+                           "section,S,k,y,z,junction\n1,3,0,-40,-13,a\n1,3,1,30,-11,b\n2,4,0,-41,-13,a\n"
+                           "1,3,2,35,-20,c\n", name="b.csv")
+    with pytest.raises(DataFormatError, match="out of place") as info:
+        read_breakpoints(path)
+    assert info.value.line == 8

@@ -166,3 +166,17 @@ def test_subset_and_moved():
 
 def test_top_level_names():
     assert ss.read_slices is read_slices
+
+
+def test_segmented_errors_name_the_profile_file_or_the_slices_file(tmp_path):
+    from switchsurf.errors import SegmentationError
+
+    p = _tiny_set(tmp_path, _arc())
+    sl = read_slices(p)
+    with pytest.raises(SegmentationError) as exc:
+        sl.segmented(pattern=(-1, 1, -1), min_turn=10.0)
+    assert exc.value.file == str(tmp_path / "p.txt") and exc.value.section == 0
+    bare = SliceSet.from_arrays(sl.S, sl.profiles, path="set.slcs", lines=(5, 6, 7, 8))
+    with pytest.raises(SegmentationError) as exc:
+        bare.segmented(pattern=(-1,), min_turn=10.0)
+    assert (exc.value.file, exc.value.line, exc.value.section) == ("set.slcs", 5, 0)

@@ -158,10 +158,6 @@ class SliceSet:
         """ndarray, shape (n, n_parts): arc length of each part (m), NaN where absent."""
         return np.diff(self.features, axis=1)
 
-    def _where(self, k):
-        return dict(file=self.path, section=k, S=float(self.S[k]),
-                    line=self.feature_lines[k] if k < len(self.feature_lines) else None)
-
     # ---------------------------------------------------------- building
     @classmethod
     def from_arrays(cls, S, profiles, features=None, *, side="right", u_intpol=1, path=None,
@@ -291,7 +287,10 @@ class SliceSet:
         (arc length of a polyline point). A node closer to it than 1e-3 of
         the section's largest node spacing — the merging rule of
         :func:`read_slices` — is replaced by it instead, so no near-duplicate
-        points appear. Every point lies on the section's spline z_k(y).
+        points appear. The other nodes are kept as they are, so for an
+        interpolating spline kind every point lies on the section's spline
+        z_k(y); for ``spline="smoothing"``, which does not pass through its
+        nodes, only the breakpoints do.
 
         **The two modes.** ``PartsSurface(SliceSet.from_sections(sections),
         curve)`` and ``SwitchSurface(curve, sections)`` both pass through the
@@ -379,15 +378,21 @@ class SliceSet:
         Raises
         ------
         SegmentationError
-            Naming the slice, its S and the part whose data turn too little.
+            Naming the slice, its S and the part whose data turn too little,
+            and the slice's profile file (or the slices file and the slice's
+            line in it).
         """
         from ...pattern import DEFAULT_MIN_TURN, segment_by_pattern
 
         features = []
         for k, pts in enumerate(self.profiles):
+            if k < len(self.files) and self.files[k]:
+                where = dict(file=self.files[k])          # the slice's own profile file
+            else:
+                where = dict(file=self.path, line=self.lines[k] if k < len(self.lines) else None)
             fit = segment_by_pattern(pts[:, 0], pts[:, 1], pattern,
                                      min_turn=DEFAULT_MIN_TURN if min_turn is None else min_turn, force=force,
-                                     where=dict(section=k, S=float(self.S[k])))
+                                     where=dict(where, section=k, S=float(self.S[k])))
             features.append(_arc_length_at(pts, np.stack([fit.breakpoints_y, fit.breakpoints_z], axis=1)))
         return replace(self, features=np.array(features), feature_lines=())
 
