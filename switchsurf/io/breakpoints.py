@@ -73,22 +73,23 @@ def read_breakpoints(path):
     """
     table = read_table(path, fmt=FORMAT, versions={VERSION}, columns=COLUMNS)
     c = table.columns
-    rows = {}
+    rows, previous = {}, None
     for n, (sid, S, k, y, z, what) in enumerate(zip(c["section"], c["S"], c["k"], c["y"], c["z"], c["junction"])):
         try:
             sid, k = int(sid), int(k)
         except ValueError:
             raise DataFormatError(f"section {sid!r} and k {k!r} must be integers", file=path,
                                   line=table.lines[n]) from None
-        entry = rows.setdefault(sid, (S, [], [], [], table.lines[n]))
-        if k != len(entry[1]) or S != entry[0] or (rows and list(rows)[-1] != sid):
+        entry = rows.setdefault(sid, (S, [], [], []))
+        if k != len(entry[1]) or S != entry[0] or (entry[1] and sid != previous):
             raise DataFormatError(f"row k = {k} of section {sid} at S = {S} m is out of place: the rows of a "
                                   "section are consecutive, share its S and count k = 0, 1, ...",
                                   file=path, line=table.lines[n], fix="sort the rows by section, then k")
         entry[1].append(y)
         entry[2].append(z)
         entry[3].append(what)
-    return {sid: Breakpoints(sid, float(S), np.array(y), np.array(z), tuple(w)) for sid, (S, y, z, w, _) in
+        previous = sid
+    return {sid: Breakpoints(sid, float(S), np.array(y), np.array(z), tuple(w)) for sid, (S, y, z, w) in
             rows.items()}
 
 

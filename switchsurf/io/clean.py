@@ -1,22 +1,27 @@
 """Cleaning a measured profile before it becomes a slice (CONTACT frame, mm).
 
-Cleaning, each step reported in a :class:`~switchsurf.errors.SwitchSurfWarning`
-(never silent) or refused with a :class:`~switchsurf.errors.ProfileError`:
+:func:`clean_profile` checks one profile and repairs what can be repaired,
+returning every repair as a sentence (its callers,
+:func:`~switchsurf.io.slcs.read_slices` and
+:class:`~switchsurf.contact.WheelProfile`, give them in a
+:class:`~switchsurf.errors.SwitchSurfWarning`, so no repair is silent), and
+refuses the rest with a :class:`~switchsurf.errors.ProfileError`:
 
-- plain-text profiles without unit are metres when every coordinate lies
-  within ±1, else mm (``profile_scale=`` overrides: mm per file unit);
-- a profile whose extent is below 1 mm or above 5 m after conversion is
-  refused ("absurd units");
+- NaN or infinity in the points is refused, naming the line;
+- a profile whose extent is below 1 mm or above 5 m is refused ("absurd
+  units");
 - points closer than 1e-3 of the profile's largest point spacing to the
   previous kept point are merged into it (the later one is dropped);
+- fewer than 4 distinct points are refused;
 - a profile whose y_c decreases from first to last point is reversed;
 - a zig-zag (a turn back by more than 150° between consecutive segments) or a
   loop (two non-neighbouring segments that cross) is refused, naming the
-  lines of the profile file;
-- features must be strictly increasing among the present ones, absent (< 0)
-  only at the start or end, at least two present; the last present feature is
-  clipped to the profile's end (so 999 means "to the end"); any other feature
-  beyond the end, or a part shorter than 1 µm, is refused.
+  lines of the profile file.
+
+The unit of a plain-text profile is settled before, by the reader
+(:func:`~switchsurf.io.plain.read_txt`: metres when every coordinate lies
+within ±1, else mm, unless a scale is given), and the features are checked
+after, by :meth:`~switchsurf.surfaces.parts.SliceSet.from_arrays`.
 """
 
 from __future__ import annotations
@@ -68,7 +73,7 @@ def _segments_cross(p, lines, path, section):
 
 
 def clean_profile(y, z, lines=None, *, path=None, section=None):
-    """Check and repair one profile in CONTACT's frame (mm), as documented above.
+    """Check and repair one profile in CONTACT's frame (mm), in the steps of the module docstring.
 
     Parameters
     ----------
@@ -93,7 +98,7 @@ def clean_profile(y, z, lines=None, *, path=None, section=None):
     Raises
     ------
     ProfileError
-        Absurd extent, fewer than 4 distinct points, a zig-zag or a loop.
+        NaN or infinity, absurd extent, fewer than 4 distinct points, a zig-zag or a loop.
     """
     y = np.asarray(y, dtype=float)
     z = np.asarray(z, dtype=float)

@@ -11,6 +11,10 @@ from .simpack import read_prr
 
 __all__ = ["read_profile"]
 
+#: Reader of each extension that has a format of its own (SIMPACK, MiniProf), in mm;
+#: a file of any other extension is plain text (:func:`read_txt`), its unit guessed.
+FORMAT_READERS = {".prr": read_prr, ".prw": read_prr, ".ban": read_ban, ".whl": read_ban}
+
 
 def read_profile(path, *, scale=None, mirror_y=False, warn=True):
     """Read one profile, choosing the reader by extension.
@@ -19,11 +23,9 @@ def read_profile(path, *, scale=None, mirror_y=False, warn=True):
     anything else → :func:`read_txt`. ``scale`` (mm per file unit) applies to
     plain text, and multiplies the result of the other readers when given.
     """
-    ext = os.path.splitext(os.fspath(path))[1].lower()
-    if ext in (".prr", ".prw"):
-        prof = read_prr(path, mirror_y=mirror_y)
-    elif ext in (".ban", ".whl"):
-        prof = read_ban(path, mirror_y=mirror_y)
+    reader = FORMAT_READERS.get(os.path.splitext(os.fspath(path))[1].lower())
+    if reader is not None:
+        prof = reader(path, mirror_y=mirror_y)
     else:
         prof = read_txt(path, scale=scale, warn=warn)
         if mirror_y:

@@ -30,11 +30,6 @@ from ._text import ProfileData, _fmt, _read_lines, _to_float
 __all__ = ["read_prr", "write_prr"]
 
 
-_PRR_KEYS_FLOAT = ("approx.smooth", "point.dist.min", "shift.y", "shift.z", "rotate",
-                   "bound.y.min", "bound.y.max", "bound.z.min", "bound.z.max",
-                   "units.len.f", "units.ang.f")
-
-
 def read_prr(path, *, mirror_y=False, mirror_z=False):
     """Read a SIMPACK ``.prr`` (rail) or ``.prw`` (wheel) profile.
 

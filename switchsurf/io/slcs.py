@@ -42,7 +42,7 @@ from ..progress import as_progress
 from ..surfaces.parts import PartsSurface, SliceSet
 from ._text import _COMMENT, _fmt, _leading_numbers, _read_lines, _to_float
 from .clean import clean_profile
-from .profile_files import read_profile
+from .profile_files import FORMAT_READERS, read_profile
 from .simpack import write_prr
 
 __all__ = ["SlicesFile", "read_slcs", "write_slcs", "read_slices", "write_slices", "surface_from_slices"]
@@ -362,15 +362,13 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
                                   file=path, line=sf.slice_lines[k], section=k, S=sf.u[k] / 1000,
                                   fix="check the name, and that it is relative to the slices file's folder")
         try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", SwitchSurfWarning)
-                prof = read_profile(ppath, scale=profile_scale, warn=False)
+            prof = read_profile(ppath, scale=profile_scale, warn=False)
         except DataFormatError as exc:
             raise DataFormatError(f"profile of slice {k} (line {sf.slice_lines[k]} of {path}): {exc.what}",
                                   file=exc.file, line=exc.line, section=k, S=sf.u[k] / 1000,
                                   fix=exc.fix) from None
         ext = os.path.splitext(ppath)[1].lower()
-        if profile_scale is None and ext not in (".prr", ".prw", ".ban", ".whl") and prof.scale == 1000.0:
+        if profile_scale is None and ext not in FORMAT_READERS and prof.scale == 1000.0:
             guessed.append(sf.files[k])
         yc, zc, _, rep = clean_profile(prof.y, prof.z, prof.lines, path=ppath, section=k)
         repairs += [f"slice {k} ({sf.files[k]}): {r}" for r in rep]

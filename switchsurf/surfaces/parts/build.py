@@ -487,18 +487,6 @@ class PartsPatch:
         i = np.clip(np.searchsorted(self.knots, S, side="right") - 1, 0, self.knots.size - 2)
         return i, S - self.knots[i]
 
-    def coefficients(self, i, sigma, cols, nu_S):
-        """Columns ``cols`` (..., 4) of the S-interpolant at (i, σ): shape (..., 4, 2)."""
-        a = self.A[i[..., None], cols]                  # (..., 4, 4 powers, 2)
-        s = sigma[..., None, None]
-        if nu_S == 0:
-            return ((a[..., 0, :] * s + a[..., 1, :]) * s + a[..., 2, :]) * s + a[..., 3, :]
-        if nu_S == 1:
-            return (3 * a[..., 0, :] * s + 2 * a[..., 1, :]) * s + a[..., 2, :]
-        if nu_S == 2:
-            return 6 * a[..., 0, :] * s + 2 * a[..., 1, :]
-        raise DomainError(f"derivative order {nu_S} in S is not available", fix="use 0, 1 or 2")
-
 
 def evaluate(patch, v, S, nu_v=0, nu_S=0):
     """Local (y, z) of a patch at lateral parameter v and position S, or a derivative.
@@ -570,7 +558,6 @@ def _jet(patch, i, s, j, u, nv, nS, orders):
             out[:, p, q] = val
     ok = np.all(patch.defined[i[:, None], cols], axis=-1)
     return out, ok
-    return out
 
 
 def build_patch(slices, *, ds, longitudinal, approximate, ratio_limit, ends, S_range, blend_length):
