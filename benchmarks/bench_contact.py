@@ -14,7 +14,7 @@ transfer positions too).
    stencil (20 µm) chosen so that its dz is good to 0.5 µm as well; the
    two agree on every compared position (printed).
 3. The share of the locus search's time spent in ``rail_height`` (the
-   surfaces' ``locate`` and ``local_point``), and what the search would reach
+   surfaces' ``height(S, y, gradient=True)``), and what the search would reach
    with a faster native height: it needs the points per position printed,
    and runs at 1 / (t_rest + points · t_height).
 

@@ -524,6 +524,19 @@ def test_scan_equals_single_positions():
     assert np.array_equal(scan.S, S) and np.array_equal(scan.shift, y)
 
 
+def test_results_compare_equal_without_comparing_arrays():
+    """Contacts, touches and scans compare with ``==`` (their numbers; the arrays are left out) and hash."""
+    surf = parts_surface(two_crowns()[:2])
+    wheel = barrel_wheel(0.5)
+    a, b = first_touch(surf, wheel, 0.5, 0.001), first_touch(surf, wheel, 0.5, 0.001)
+    assert a.n_contacts == 2 and a.contacts[0].normal is not b.contacts[0].normal
+    assert a == b and a.contacts[0] == b.contacts[0] and a.contacts[1] == b.contacts[1]
+    assert a.contacts[0] != a.contacts[1] and a != first_touch(surf, wheel, 0.5, 0.002)
+    assert hash(a.contacts[0]) == hash(b.contacts[0]) and len({a.contacts[0], b.contacts[0]}) == 1
+    s1, s2 = contact_scan(surf, wheel, S=[0.4, 0.5]), contact_scan(surf, wheel, S=[0.4, 0.5])
+    assert s1 == s2 and s1 != contact_scan(surf, wheel, S=[0.4, 0.6])
+
+
 # ===================================================================== transfers
 
 
@@ -638,6 +651,32 @@ def test_s1002_conventions():
     left = s1002("left")
     np.testing.assert_allclose(left.y[::-1], -w.y, atol=1e-15)
     np.testing.assert_allclose(left.z[::-1], w.z, atol=1e-15)
+
+
+def overhanging_wheel():
+    """A flat tread (y_w = −60 … 30 mm) and a flange of radius 10 mm that turns back past y_w = 40 mm.
+
+    The flange is the arc y_w = 30 mm + 10 mm·sin t, z_w = −10 mm·(1 − cos t)
+    for t up to 3π/4: y_w is largest (40 mm) at t = π/2 and ends at 37.07 mm.
+    """
+    tread = np.linspace(-0.06, 0.03, 31)
+    t = np.linspace(0.0, 0.75 * np.pi, 16)[1:]
+    y = np.concatenate([tread, 0.03 + 0.01 * np.sin(t)])
+    z = np.concatenate([np.zeros_like(tread), -0.01 * (1 - np.cos(t))])
+    return y, z
+
+
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_y_range_of_an_overhanging_flange_is_its_extremes(side):
+    y, z = overhanging_wheel()
+    w = WheelProfile(y, z, nominal_radius=R0, side=side)
+    assert w.y[-1] < w.y.max()                                   # the profile ends short of its widest point
+    assert w.y_range == (-0.06, 0.04)
+    assert all(type(v) is float for v in w.y_range)
+    assert "y_w = -60..40 mm" in repr(w)
+    with pytest.raises(ContactError, match=r"its profile spans y = 0\.24 \.\. 0\.34 m"):
+        first_touch(parts_surface(crown(0.3)), w, 0.5, y=0.3)
+    assert abs(first_touch(parts_surface(crown(0.3)), w, 0.5).contacts[0].y) < POINT_TOL
 
 
 def test_wheel_profile_from_arrays_is_exact_for_a_cone():

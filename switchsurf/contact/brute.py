@@ -89,7 +89,7 @@ def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=No
     p = np.zeros(len(chosen), dtype=int)
     geo = pl.geometry(p, s_c[chosen])
     ev = pl.evaluate(p, geo, phi_c[chosen], full=True)
-    contacts = [_contact(pl, 0, k, s_c[chosen], geo, None, ev, g_min) for k in range(len(chosen))]
+    contacts = [_contact(pl, 0, k, s_c[chosen], geo, ev, g_min) for k in range(len(chosen))]
     return FirstTouch(dz=-g_min, contacts=contacts, S=float(S[0]), shift=float(y[0]), roll=float(roll[0]),
                       yaw=float(yaw[0]), pivot_y=float(pivot[0]) if given else None, near=near)
 

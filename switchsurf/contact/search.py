@@ -40,8 +40,9 @@ rail's tangent plane,
 — unrotated, tan φ = ∂h/∂x: the x on the circle where wheel and rail slopes
 agree. It is solved per point by a bracketed Newton–secant iteration (the
 first step with the wheel's own curvature, later ones secant, bisection when
-a step leaves the bracket; CONTACT uses a bracketed secant with the same
-±0.5·R0 bound on x). This gives the locus gap g(s) = G(s, φ*(s)) and, by the
+a step leaves the bracket), within |x| <= 0.5·ρ on each circle, x ahead of
+the wheel centre (CONTACT uses a bracketed secant, with x bounded by ±0.5·R0
+for every circle). This gives the locus gap g(s) = G(s, φ*(s)) and, by the
 envelope theorem, its derivative
 
     g′(s) = ∂G/∂s = n_h · (R·q_s),    q_s = (ρ′ sin φ, y_w′, −ρ′ cos φ),
@@ -70,7 +71,9 @@ The search
    a flat (degenerate) minimum without a sign change is not lost.
 
 The rail height and its gradient come from one function, :func:`rail_height`,
-built on the surfaces' public ``locate`` and ``local_point``.
+built on the surfaces' public ``height(S, y, gradient=True)``. The only other
+read of the surface is its lateral extent near each position (sampled with
+``local_point``), which picks the profile points that lie over the rail.
 
 Limits
 ------
@@ -92,7 +95,7 @@ from __future__ import annotations
 import math
 import time
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -147,7 +150,9 @@ def rail_height(surface, S, y):
 
     Notes
     -----
-    This is the only place the contact search reads the surface's shape.
+    This is the only place the contact search reads the rail's height; the
+    search also samples the surface's ``local_point`` for the rail's lateral
+    extent near each position, which only picks the profile points searched.
     """
     t0 = time.perf_counter()
     S, y = np.broadcast_arrays(np.asarray(S, dtype=float), np.asarray(y, dtype=float))
@@ -194,6 +199,10 @@ class Contact:
         Arc length of the contact point along the wheel profile (m).
     x_wheel : float
         Distance of the contact ahead of the wheel centre, x − S (m).
+
+    Two contacts compare equal (``==``) when their numbers (every attribute
+    but ``normal``) are equal; the normal is left out of the comparison and
+    of the hash, since an array has no single truth value.
     """
 
     x: float
@@ -203,7 +212,7 @@ class Contact:
     y_wheel: float
     radius: float
     angle: float
-    normal: np.ndarray
+    normal: np.ndarray = field(compare=False)
     s_wheel: float
     x_wheel: float
 
@@ -265,18 +274,22 @@ class ContactScan:
         Gap of the second contact (m); NaN where there is one.
     touches : list of FirstTouch
         Everything, per position.
+
+    Two scans compare equal (``==``) when their ``touches`` are equal: the
+    arrays are all read from the touches, and are left out of the
+    comparison (an array has no single truth value).
     """
 
-    S: np.ndarray
-    shift: np.ndarray
-    dz: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    z: np.ndarray
-    angle: np.ndarray
-    y_wheel: np.ndarray
-    n_contacts: np.ndarray
-    second_gap: np.ndarray
+    S: np.ndarray = field(compare=False)
+    shift: np.ndarray = field(compare=False)
+    dz: np.ndarray = field(compare=False)
+    x: np.ndarray = field(compare=False)
+    y: np.ndarray = field(compare=False)
+    z: np.ndarray = field(compare=False)
+    angle: np.ndarray = field(compare=False)
+    y_wheel: np.ndarray = field(compare=False)
+    n_contacts: np.ndarray = field(compare=False)
+    second_gap: np.ndarray = field(compare=False)
     touches: list
 
 
@@ -292,7 +305,7 @@ class _Placement:
     def __init__(self, surface, wheel, S, y, roll, yaw, pivot):
         self.surface = surface
         self.wheel = wheel
-        self.S, self.y, self.roll, self.yaw, self.pivot = S, y, roll, yaw, pivot
+        self.S, self.yaw, self.pivot = S, yaw, pivot
         self.R0 = wheel.nominal_radius
         self.R = np.einsum("nij,njk->nik", Rx(roll), Rz(yaw))
         self.C = np.stack([S, y + pivot, np.full(S.shape, self.R0)], axis=-1)
@@ -306,35 +319,43 @@ class _Placement:
 
     def phi_bounds(self, p, g):
         """Bounds on φ from |x| <= 0.5·ρ (x ahead of the wheel centre), and φ where x = 0."""
-        psi = self.yaw[p]
-        cpsi, spsi = np.cos(psi), np.sin(psi)
         xmax = self.X_FRACTION * g["rho"]
-        x_lo, x_hi = -xmax, xmax
-        # X_x − S = ρ sin φ cos ψ − η sin ψ (roll leaves x alone)
-        den = g["rho"] * cpsi
-        lo = np.arcsin(np.clip((x_lo + g["eta"] * spsi) / den, -1.0, 1.0))
-        hi = np.arcsin(np.clip((x_hi + g["eta"] * spsi) / den, -1.0, 1.0))
-        zero = np.arcsin(np.clip(g["eta"] * spsi / den, -1.0, 1.0))
-        return lo, hi, zero
+        return tuple(self.phi_at_x(p, g, x) for x in (-xmax, xmax, 0.0))
 
     def phi_at_x(self, p, g, x):
         """φ of the circle point x ahead of the wheel centre (the arcsin argument clipped to ±1)."""
         psi = self.yaw[p]
+        # X_x − S = ρ sin φ cos ψ − η sin ψ (roll leaves x alone)
         return np.arcsin(np.clip((x + g["eta"] * np.sin(psi)) / (g["rho"] * np.cos(psi)), -1.0, 1.0))
+
+    @staticmethod
+    def _tangents(R, g, c, s):
+        """R·q_s and R·q_φ: the wheel surface's tangents X_s and X_φ (rotation R, cos φ and sin φ given)."""
+        rho, drho, deta = g["rho"], g["drho"], g["deta"]
+        Rq_s = np.einsum("kij,kj->ki", R, np.stack([drho * s, deta, -drho * c], axis=-1))
+        Rq_phi = np.einsum("kij,kj->ki", R, np.stack([rho * c, np.zeros_like(rho), rho * s], axis=-1))
+        return Rq_s, Rq_phi
+
+    def tangents(self, p, g, phi):
+        """The wheel surface's tangents X_s and X_φ at φ (for the normal): a dict ``Xs``, ``Xphi``, (k, 3).
+
+        The wheel's alone: no rail height is read.
+        """
+        Xs, Xphi = self._tangents(self.R[p], g, np.cos(phi), np.sin(phi))
+        return {"Xs": Xs, "Xphi": Xphi}
 
     def evaluate(self, p, g, phi, full=False):
         """G, ∂G/∂φ (F), ∂G/∂s (Gs), the part of ∂²G/∂φ² without the rail's curvature (D), X and h.
 
         With ``full=True`` also the surface tangents X_s and X_φ (for the normal).
         """
-        rho, drho, eta, deta = g["rho"], g["drho"], g["eta"], g["deta"]
+        rho, eta = g["rho"], g["eta"]
         c, s = np.cos(phi), np.sin(phi)
         R = self.R[p]
         q = np.stack([rho * s, eta, -rho * c], axis=-1)
         X = self.C[p] + np.einsum("kij,kj->ki", R, q)
         h, hS, hy = rail_height(self.surface, X[:, 0], X[:, 1])
-        Rq_phi = np.einsum("kij,kj->ki", R, np.stack([rho * c, np.zeros_like(rho), rho * s], axis=-1))
-        Rq_s = np.einsum("kij,kj->ki", R, np.stack([drho * s, deta, -drho * c], axis=-1))
+        Rq_s, Rq_phi = self._tangents(R, g, c, s)
         Rq_pp = np.einsum("kij,kj->ki", R, np.stack([-rho * s, np.zeros_like(rho), rho * c], axis=-1))
 
         def dot(v):
@@ -367,14 +388,15 @@ def _solve_locus(pl, p, g, phi0, tol, maxit=40, multistart=True):
     Returns
     -------
     dict of ndarray, shape (k,)
-        ``phi``, ``G``, ``F``, ``Gs``, ``X`` (k, 3), ``valid`` (a rail point
-        was found on the pair's circle).
+        ``phi``, ``G``, ``F``, ``Gs``, ``D``, ``X`` (k, 3), ``h`` (the rail
+        height under X), all as :meth:`_Placement.evaluate` gives them at
+        ``phi``, and ``valid`` (a rail point was found on the pair's circle).
     """
     k = p.size
     lo, hi, _ = pl.phi_bounds(p, g)
     phi = np.clip(phi0, lo, hi)
     ev = pl.evaluate(p, g, phi)
-    res = {key: ev[key].copy() for key in ("G", "F", "Gs", "D", "X")}
+    res = {key: ev[key].copy() for key in ("G", "F", "Gs", "D", "X", "h")}
     ok = np.isfinite(res["F"]) & np.isfinite(res["G"]) & (lo <= hi)
     if multistart and not np.all(ok):
         # no rail at the start: look ahead and behind (a part that begins or ends along x)
@@ -687,7 +709,8 @@ def _search(surface, wheel, S, y, roll, yaw, pivot, near, pivot_given=True, *, d
     flat_phi = np.array([c["phi"] for i in range(n) for c in results[i]], dtype=float)
     gfin = pl.geometry(flat_p, flat_s)
     rf = _solve_locus(pl, flat_p, gfin, flat_phi, tol_phi, multistart=False)
-    ev = pl.evaluate(flat_p, gfin, rf["phi"], full=True)
+    # the locus solve's last evaluation is at rf["phi"]: only the wheel's tangents are still needed
+    ev = {**rf, **pl.tangents(flat_p, gfin, rf["phi"])}
     touches = []
     k0 = 0
     for i in range(n):
@@ -708,14 +731,15 @@ def _search(surface, wheel, S, y, roll, yaw, pivot, near, pivot_given=True, *, d
             if results[i][o].get("sample") and chosen:
                 continue                          # a sample point only stands in for a missed minimum
             chosen.append(kk)
-        contacts = [_contact(pl, i, kk, flat_s, gfin, rf, ev, g_min) for kk in chosen]
+        contacts = [_contact(pl, i, kk, flat_s, gfin, ev, g_min) for kk in chosen]
         touches.append(FirstTouch(dz=-g_min, contacts=contacts, S=float(S[i]), shift=float(y[i]),
                                   roll=float(roll[i]), yaw=float(yaw[i]),
                                   pivot_y=float(pivot[i]) if pivot_given else None, near=near))
     return touches
 
 
-def _contact(pl, i, k, flat_s, g, rf, ev, g_min):
+def _contact(pl, i, k, flat_s, g, ev, g_min):
+    """The Contact of pair k (position i): ``ev`` holds G, X, h and the tangents Xs, Xphi of every pair."""
     X = ev["X"][k]
     n = np.cross(ev["Xs"][k], ev["Xphi"][k])
     n = n / np.linalg.norm(n)

@@ -87,7 +87,10 @@ class WheelProfile:
     Attributes
     ----------
     y, z : ndarray, shape (m,)
-        The profile's nodes after cleaning (m), in order of increasing y.
+        The profile's nodes after cleaning (m), in order along the profile,
+        the last one's y not below the first one's. y need not be monotone
+        in between (a flange that overhangs turns back): :attr:`y_range`
+        gives its extremes.
     s : ndarray, shape (m,)
         Summed chord length at the nodes (m), from 0.
     length : float
@@ -110,10 +113,10 @@ class WheelProfile:
     The points are checked and cleaned as the rail slices are
     (:func:`switchsurf.io.clean.clean_profile`, in CONTACT's frame and mm):
     points closer than 1e-3 of the largest spacing are merged (with a
-    warning), zig-zags and loops are refused; the nodes are then ordered by
-    increasing y. The spline is C² and passes through every node; a
-    profile that is a straight line (a cone) or a circle (to rounding) is
-    reproduced exactly.
+    warning), zig-zags and loops are refused; the nodes are then ordered so
+    that the last one's y is not below the first one's. The spline is C² and
+    passes through every node; a profile that is a straight line (a cone) or
+    a circle (to rounding) is reproduced exactly.
     """
 
     def __init__(self, y, z, nominal_radius=0.46, side="right", *, path=None, lines=None):
@@ -181,13 +184,14 @@ class WheelProfile:
 
     @property
     def y_range(self):
-        """(smallest, largest) y_w of the profile (m)."""
-        return float(self.y[0]), float(self.y[-1])
+        """(smallest, largest) y_w of the profile's nodes (m), wherever along the profile they lie."""
+        return float(self.y.min()), float(self.y.max())
 
     def __repr__(self):
         name = f"{os.path.basename(self.path)!r}, " if self.path else ""
+        ylo, yhi = self.y_range
         return (f"WheelProfile({name}{self.side} wheel, R0 = {self.nominal_radius:g} m, {self.y.size} points, "
-                f"y_w = {self.y[0] * 1000:.4g}..{self.y[-1] * 1000:.4g} mm)")
+                f"y_w = {ylo * 1000:.4g}..{yhi * 1000:.4g} mm)")
 
 
 def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None):
