@@ -30,9 +30,11 @@ so p and ∂p/∂S are continuous at S_e and at S_e ± ℓ: the surface is C¹ i
 at both junctions (not C²), and beyond the blend zone of length ℓ (default:
 the first and last section spacing) it is exactly the end profile swept
 along the track curve. Inside the zone the profile departs from p_e by at
-most 4ℓ/27·|d_e|. g is a cubic in s (:func:`blend_polynomial`), so a mode
-whose patch is piecewise polynomial in S can hold the blend zones as pieces
-of its own (parts mode does).
+most 4ℓ/27·|d_e|. g is a cubic in s (:func:`end_blend` gives it and its
+derivatives in closed form), so a mode whose patch is piecewise polynomial in
+S can hold the blend zones as pieces of its own: parts mode does, with the
+cubic Hermite coefficients written by
+:func:`switchsurf.surfaces.parts.build.end_pieces`.
 
 What a mode supplies
 --------------------
@@ -61,7 +63,7 @@ from ..errors import DomainError, SurfaceError
 from ..segments import segment_name
 from . import geometry as geo
 
-__all__ = ["RunningSurface", "SurfaceGrid", "end_blend", "blend_polynomial", "S_SLACK", "T_SLACK"]
+__all__ = ["RunningSurface", "SurfaceGrid", "end_blend", "S_SLACK", "T_SLACK"]
 
 #: Slack (m) when a query S is compared with the ends of S_range, so that S
 #: computed by floating-point arithmetic at an end is accepted.
@@ -105,6 +107,10 @@ class SurfaceGrid:
 def end_blend(s, side, ell):
     """The end blend g(s) = s·(1 − side·s/ℓ)² on 0 <= side·s <= ℓ, zero beyond, and g′, g″.
 
+    The closed form of the blend of the module docstring. Neither mode calls
+    it — ``RunningSurface._with_end_blends`` and the end pieces of parts mode
+    evaluate the blend in forms of their own — it is the reference they agree with.
+
     Parameters
     ----------
     s : ndarray
@@ -120,11 +126,6 @@ def end_blend(s, side, ell):
     g1 = np.where(inside, (1.0 - w) * (1.0 - 3.0 * w), 0.0)
     g2 = np.where(inside, (-4.0 * side + 6.0 * s / ell) / ell, 0.0)
     return g, g1, g2
-
-
-def blend_polynomial(side, ell):
-    """Power coefficients of g(s) in s, highest first: s³/ℓ² − 2·side·s²/ℓ + s (see :func:`end_blend`)."""
-    return np.array([1.0 / ell ** 2, -2.0 * side / ell, 1.0, 0.0])
 
 
 class RunningSurface:
@@ -158,9 +159,10 @@ class RunningSurface:
         orientation : array_like, shape (n_segments,)
             ±1 per segment: the normal is orientation·(r_S × r_t)/|…|.
         targets : (float or None, float or None)
-            Positions of the end profiles the surface blends into before its
-            first and after its last section (the incoming and outgoing
-            rail), or None (the blend to the end section itself).
+            Positions of the end profiles the surface blends into before the
+            first and after the last section its splines in S run through
+            (``_spline_range``): the incoming and outgoing rail, or None (the
+            blend to the end section itself).
         """
         if ends not in ENDS:
             raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
@@ -568,7 +570,11 @@ class RunningSurface:
         best_seg = np.full(S.size, -1)
         best_t = np.full(S.size, np.nan)
         if q.size:
-            z = self._local(seg, t, Sq, 0, 0)[:, 0, 0, 1]
+            # z decides only among several candidates of one query: evaluate it there alone
+            z = np.zeros(q.size)
+            multi = np.bincount(q, minlength=S.size)[q] > 1
+            if np.any(multi):
+                z[multi] = self._local(seg[multi], t[multi], Sq[multi], 0, 0)[:, 0, 0, 1]
             # the highest candidate of each query: sort by (query, z) and keep each query's last
             order = np.lexsort((z, q))
             last = order[np.r_[q[order][1:] != q[order][:-1], True]]
@@ -690,7 +696,11 @@ class RunningSurface:
 
 
 def _height_from_jet(ok, D, gradient):
-    """z and its gradient from local derivatives D (n_ok, ≥ 2, ≥ 2, 2) in any lateral parameter."""
+    """z and its gradient from local derivatives D at the ``ok`` queries, in any lateral parameter.
+
+    D has shape (n_ok, ≥ 2, ≥ 2, 2) with ``gradient`` (first derivatives in
+    the lateral parameter and in S needed), else (n_ok, ≥ 1, ≥ 1, 2).
+    """
     z = np.full(ok.size, np.nan)
     z[ok] = D[:, 0, 0, 1]
     if not gradient:
