@@ -43,7 +43,7 @@ from ..profile import ProfileSection
 from ..segments import check_segment_counts, continuing_segments, segment_name
 from ..splines import MIN_NODES, check_kind, is_linear, make_spline
 from . import skinning as ev
-from .base import ENDS, S_SLACK, RunningSurface
+from .base import S_SLACK, RunningSurface
 
 __all__ = ["SwitchSurface", "EndProfile"]
 
@@ -182,8 +182,6 @@ class SwitchSurface(RunningSurface):
         if parameterisation not in ("y-linear", "arc-length"):
             raise SurfaceError(f"unknown parameterisation {parameterisation!r}",
                                fix="use 'y-linear' (thesis) or 'arc-length'")
-        if ends not in ENDS:
-            raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
         if longitudinal == "smoothing" and lam is None:
             raise SurfaceError("longitudinal 'smoothing' needs a fixed smoothing parameter lam",
                                fix="give lam=... (>= 0); choosing lam per t by cross-validation "
@@ -201,7 +199,6 @@ class SwitchSurface(RunningSurface):
                    EndProfile.build(outgoing, "outgoing", sections, curve, outgoing_segments, parameterisation))
         self._init_surface(curve, S_k, ends, blend_length, orient,
                            targets=tuple(None if tg is None else tg.S for tg in targets))
-        self._targets = targets
         self.incoming, self.outgoing = targets
         self.sections = tuple(sections)
         self.longitudinal = longitudinal
@@ -300,7 +297,7 @@ class SwitchSurface(RunningSurface):
 
     def _local(self, seg, t, S, nt, nS):
         """Local derivatives D[q, a, b, c] = ∂^(a+b) p_c/∂t^a ∂S^b, the ends included."""
-        return self._with_end_blends(self._kernel, seg, t, S, nt, nS, self._targets)
+        return self._with_end_blends(self._kernel, seg, t, S, nt, nS, (self.incoming, self.outgoing))
 
     # ------------------------------------------------------------ reference
     def literal_point(self, segment, t, S, local=False):

@@ -73,7 +73,7 @@ import numpy as np
 
 from ...errors import DomainError, SurfaceError
 from ...track import TrackCurve
-from ..base import ENDS, RunningSurface, _height_from_jet
+from ..base import RunningSurface, _height_from_jet
 from . import build, roots
 from .build import LONGITUDINAL_KINDS
 from .slices import SliceSet
@@ -141,8 +141,6 @@ class PartsSurface(RunningSurface):
         if longitudinal not in (None,) + LONGITUDINAL_KINDS:
             raise SurfaceError(f"unknown longitudinal scheme {longitudinal!r}",
                                fix="use None, " + ", ".join(repr(k) for k in LONGITUDINAL_KINDS))
-        if ends not in ENDS:
-            raise SurfaceError(f"unknown ends {ends!r}", fix="use 'sweep' or 'error'")
         if not (ds > 0 and math.isfinite(ds)):
             raise SurfaceError(f"ds = {ds!r} must be a positive length (m)")
         if slices.n_slices < 2:
@@ -164,9 +162,10 @@ class PartsSurface(RunningSurface):
                                    fix="check the slice positions and the track curve")
         # the normal r_S × r_t points up for a left rail, r_t × r_S for a right one
         orient = np.full(slices.n_parts, -1.0 if self.side == "right" else 1.0)
-        self._init_surface(curve, S, ends, blend_length, orient)
+        # a plain-rail end slice is the profile the splines between the other slices blend into
         plain = slices.plain_ends
-        self._targets_S = (float(S[0]) if plain[0] else None, float(S[-1]) if plain[1] else None)
+        self._init_surface(curve, S, ends, blend_length, orient,
+                           targets=(S[0] if plain[0] else None, S[-1] if plain[1] else None))
         self.ds = float(ds)
         self.ratio_limit = float(ratio_limit)
         self.approximate = (slices.u_intpol == 2) if approximate is None else bool(approximate)
