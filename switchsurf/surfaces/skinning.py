@@ -46,28 +46,6 @@ __all__ = [
 ]
 
 
-# ------------------------------------------------------------------ helpers
-def _power_basis(u, order, nd):
-    """Derivatives of the descending power basis [u^(P-1), ..., u, 1].
-
-    Returns
-    -------
-    ndarray, shape (Q, nd + 1, P)
-        Row a holds d^a/du^a of each power.
-    """
-    P = order
-    out = np.zeros((u.size, nd + 1, P))
-    powers = np.ones((P, u.size))
-    for e in range(1, P):
-        powers[e] = powers[e - 1] * u
-    for a in range(nd + 1):
-        for p in range(P):
-            e = P - 1 - p
-            if e >= a:
-                out[:, a, p] = (math.factorial(e) // math.factorial(e - a)) * powers[e - a]
-    return out
-
-
 # ------------------------------------------------------------ section stack
 class SectionStack:
     """All sections' profile splines z_k(y), stacked for joint evaluation.
@@ -106,6 +84,17 @@ class SectionStack:
         if parameterisation == "arc-length":
             self._prepare_arc_length()
 
+    def _pieces(self, y):
+        """Index of the piece of each section's spline that holds y[k, q], within the section.
+
+        scipy's convention: y in [x_i, x_i+1) is in piece i, and the end
+        pieces extend outwards. Returns ndarray of intp, shape (n, Q).
+        """
+        idx = np.empty(y.shape, dtype=np.intp)
+        for k, x in enumerate(self.knots):
+            idx[k] = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
+        return idx
+
     # z_k(y) and its y-derivatives for every section
     def z(self, y, nu):
         """z_k and its y-derivatives at y[k, q].
@@ -119,17 +108,14 @@ class SectionStack:
         -------
         ndarray, shape (nu + 1, n, Q)
         """
-        idx = np.empty(y.shape, dtype=np.intp)
-        for k, x in enumerate(self.knots):
-            idx[k] = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
-        idx += self.offsets[:, None]
+        idx = self._pieces(y) + self.offsets[:, None]
         c = np.moveaxis(self.coef[idx], -1, 0)                 # (P, n, Q)
         return horner_derivs(c, y - self.left[idx], nu)
 
     # --------------------------------------------------------- arc length
     _GL = np.polynomial.legendre.leggauss(16)
 
-    def _piece_arc(self, k_idx, piece, y):
+    def _piece_arc(self, piece, y):
         """Arc length from the left knot of ``piece`` to ``y`` (Gauss–Legendre)."""
         xg, wg = self._GL
         x0 = self.left[piece]
@@ -149,7 +135,7 @@ class SectionStack:
         pos = 0
         for k, x in enumerate(self.knots):
             pieces = self.offsets[k] + np.arange(x.size - 1)
-            arcs = self._piece_arc(k, pieces, x[1:])
+            arcs = self._piece_arc(pieces, x[1:])
             self.cum_off[k] = pos
             self.cum[pos : pos + x.size] = np.concatenate([[0.0], np.cumsum(arcs)])
             pos += x.size
@@ -158,9 +144,9 @@ class SectionStack:
     def arc(self, y):
         """Arc length Σ_k(y) of each section from its first knot, y shape (n, Q)."""
         out = np.empty(y.shape)
-        for k, x in enumerate(self.knots):
-            i = np.clip(np.searchsorted(x, y[k], side="right") - 1, 0, x.size - 2)
-            out[k] = self.cum[self.cum_off[k] + i] + self._piece_arc(k, self.offsets[k] + i, y[k])
+        idx = self._pieces(y)
+        for k, i in enumerate(idx):                           # per section: keeps the quadrature small
+            out[k] = self.cum[self.cum_off[k] + i] + self._piece_arc(self.offsets[k] + i, y[k])
         return out
 
     def nodes(self, seg, t, nt):
@@ -261,10 +247,7 @@ class TensorPatch:
             width = b - a
             y0 = a[:, None] + T0[None, :] * width[:, None]      # (n, U)
             ym = a[:, None] + Tm[None, :] * width[:, None]
-            idx = np.empty(ym.shape, dtype=np.intp)
-            for k, x in enumerate(stack.knots):
-                idx[k] = np.clip(np.searchsorted(x, ym[k], side="right") - 1, 0, x.size - 2)
-            idx += stack.offsets[:, None]
+            idx = stack._pieces(ym) + stack.offsets[:, None]
             c = np.moveaxis(stack.coef[idx], -1, 0)             # (P, n, U)
             d = horner_derivs(c, y0 - stack.left[idx], P - 1)   # (P, n, U), derivative r
             # coefficient of (t - T_i)^r : z^(r)/r! * width^r; stored descending
@@ -359,7 +342,7 @@ def _jabs(a):
     return np.sign(a[0]) * a
 
 
-def _pad_jet(J, nt):
+def _pad_jet(J):
     """Extend a jet with fewer orders to the full (value, d1, d2) with zeros."""
     if J.shape[0] == 3:
         return J
@@ -445,7 +428,7 @@ def hermite_local(kind, stack, S_nodes, seg, t, S, nt, nS):
     -------
     ndarray, shape (Q, nt + 1, nS + 1, 2)
     """
-    C = _pad_jet(stack.nodes(seg, t, min(nt, 2)), 2)       # (3, n, Q, 2)
+    C = _pad_jet(stack.nodes(seg, t, min(nt, 2)))          # (3, n, Q, 2)
     M = hermite_slopes(kind, S_nodes, C)                   # (3, n, Q, 2)
     Q = t.size
     i = np.clip(np.searchsorted(S_nodes, S, side="right") - 1, 0, S_nodes.size - 2)
@@ -454,11 +437,12 @@ def hermite_local(kind, stack, S_nodes, seg, t, S, nt, nS):
     q = np.arange(Q)
     c0, c1 = C[:, i, q], C[:, i + 1, q]                    # (3, Q, 2)
     m0, m1 = M[:, i, q] * h[:, None], M[:, i + 1, q] * h[:, None]
-    # Hermite basis in descending powers of u, times coefficient jets
-    B = _power_basis(u, 4, nS)                             # (Q, nS+1, 4) of u^3..1
+    # Hermite basis in descending powers of u, times coefficient jets; the powers u^3..1
+    # and their u-derivatives by Horner on the columns of the identity (their coefficients)
+    B = horner_derivs(np.eye(4)[:, None, :], u[:, None], nS)   # (nS+1, Q, 4) of u^3..1
     a3 = 2 * c0 + m0 - 2 * c1 + m1
     a2 = -3 * c0 - 2 * m0 + 3 * c1 - m1
     coeff = np.stack([a3, a2, m0, c0], axis=-1)            # (3, Q, 2, 4)
     scale = h[:, None] ** -np.arange(nS + 1)               # (Q, nS+1)
-    val = np.einsum("aqcp,qbp->qabc", coeff[: nt + 1], B) * scale[:, None, :, None]
+    val = np.einsum("aqcp,bqp->qabc", coeff[: nt + 1], B) * scale[:, None, :, None]
     return val
