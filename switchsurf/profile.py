@@ -54,7 +54,7 @@ from .segments import (DEFAULT_CURVATURE_THRESHOLD, DEFAULT_MIN_WIDTH, Segmentat
 from .pattern import DEFAULT_MIN_TURN, _check_pattern, _readonly, profile_points, segment_by_pattern
 from .splines import MIN_NODES, check_kind, gcv_lam, make_spline
 
-__all__ = ["ProfileSection", "CURVES", "SEGMENTATIONS", "gcv_lam"]
+__all__ = ["ProfileSection", "CURVES", "SEGMENTATIONS", "gcv_lam", "check_end_profile"]
 
 #: Track curves a section may belong to.
 CURVES = ("left", "right")
@@ -455,3 +455,54 @@ class ProfileSection:
         return (f"<ProfileSection{name} S={self.S:.6g} m, {self.y.size} nodes, "
                 f"y {1000 * self.y[0]:.6g}..{1000 * self.y[-1]:.6g} mm, {self.spline}, "
                 f"curve={self.curve}>")
+
+
+def check_end_profile(end, which, sections, given=None, *, error):
+    """Check a plain-rail end profile against the switch sections it joins; True when there is one.
+
+    Both modes join an incoming (outgoing) profile to their sections the same
+    way, so both check it here: a :class:`ProfileSection`, before the first
+    (after the last) section, on the sections' curve, and ``given`` (its
+    ``{which}_segments``) only with a profile.
+    :func:`~switchsurf.segments.continuing_segments` then finds which
+    segments it continues.
+
+    Parameters
+    ----------
+    end : ProfileSection or None
+    which : {"incoming", "outgoing"}
+    sections : sequence of ProfileSection
+        The switch sections, in order of S.
+    given : optional
+        The caller's ``{which}_segments``.
+    error : type
+        The exception class raised (each mode raises its own).
+
+    Returns
+    -------
+    bool
+        False when ``end`` is None.
+    """
+    if end is None:
+        if given is not None:
+            raise error(f"{which}_segments given without an {which} profile",
+                        fix=f"pass {which}=ProfileSection(...) or drop {which}_segments")
+        return False
+    if not isinstance(end, ProfileSection):
+        raise error(f"the {which} profile must be a ProfileSection, not {type(end).__name__}",
+                    fix="read it with switchsurf.read_profiles (or demo.load_end_profiles())")
+    where = dict(section=which, S=float(end.S))
+    first, last = sections[0], sections[-1]
+    if which == "incoming" and not end.S < first.S:
+        raise error(f"the incoming profile at S = {end.S:.6g} m is not before the first section "
+                    f"(S = {first.S:.6g} m)", fix="place it before the switch, where the plain rail a wheel "
+                                                  "arrives on is", **where)
+    if which == "outgoing" and not end.S > last.S:
+        raise error(f"the outgoing profile at S = {end.S:.6g} m is not after the last section "
+                    f"(S = {last.S:.6g} m)", fix="place it after the switch, where the plain rail a wheel "
+                                                 "leaves by is", **where)
+    curves = {sec.curve for sec in sections} - {None}
+    if end.curve is not None and curves and end.curve not in curves:
+        raise error(f"the {which} profile belongs to the {end.curve} curve, the sections to the "
+                    f"{sorted(curves)[0]} curve", fix=f"use the {which} profile of this rail", **where)
+    return True

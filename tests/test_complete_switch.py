@@ -268,3 +268,7 @@ def test_bad_end_profiles_are_named(demo):
         ss.SwitchSurface(track.right, sections, incoming=(incoming.y, incoming.z))
     with pytest.raises(SurfaceError, match="incoming_segments given without an incoming profile"):
         ss.SwitchSurface(track.right, sections, incoming_segments=[2])
+    with pytest.raises(ProfileError, match="outgoing_segments given without an outgoing profile"):
+        ss.SliceSet.from_sections(sections, outgoing_segments=[0])
+    with pytest.raises(ProfileError, match="must be a ProfileSection"):
+        ss.SliceSet.from_sections(sections, incoming=(incoming.y, incoming.z))

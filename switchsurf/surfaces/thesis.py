@@ -39,7 +39,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import SegmentationError, SurfaceError
-from ..profile import ProfileSection
+from ..profile import check_end_profile
 from ..segments import check_segment_counts, continuing_segments, segment_name
 from ..splines import MIN_NODES, check_kind, is_linear, make_spline
 from . import skinning as ev
@@ -77,36 +77,20 @@ class EndProfile:
     @classmethod
     def build(cls, profile, which, sections, curve, given, parameterisation):
         """Check an incoming/outgoing profile against the sections; None when there is none."""
-        if profile is None:
-            if given is not None:
-                raise SurfaceError(f"{which}_segments given without an {which} profile",
-                                   fix=f"pass {which}=ProfileSection(...) or drop {which}_segments")
+        if not check_end_profile(profile, which, sections, given, error=SurfaceError):
             return None
-        if not isinstance(profile, ProfileSection):
-            raise SurfaceError(f"the {which} profile must be a ProfileSection, not {type(profile).__name__}",
-                               fix="read it with switchsurf.read_profiles (or demo.load_end_profiles())")
-        first, last = sections[0], sections[-1]
         where = dict(section=which, S=float(profile.S))
-        if which == "incoming" and not profile.S < first.S:
-            raise SurfaceError(f"the incoming profile at S = {profile.S:.6g} m is not before the first section "
-                               f"(S = {first.S:.6g} m)", fix="place it before the switch, where the plain "
-                                                             "rail a wheel arrives on is", **where)
-        if which == "outgoing" and not profile.S > last.S:
-            raise SurfaceError(f"the outgoing profile at S = {profile.S:.6g} m is not after the last section "
-                               f"(S = {last.S:.6g} m)", fix="place it after the switch, where the plain "
-                                                            "rail a wheel leaves by is", **where)
-        name = getattr(curve, "name", None)
-        curves = {sec.curve for sec in sections} - {None}
-        theirs = profile.curve
-        if theirs is not None and ((name is not None and theirs != name) or (curves and theirs not in curves)):
+        name, theirs = getattr(curve, "name", None), profile.curve
+        if theirs is not None and name is not None and theirs != name:
             raise SurfaceError(f"the {which} profile belongs to the {theirs} curve, the sections to the "
-                               f"{name or curves.pop()} curve", fix=f"use the {which} profile of this rail", **where)
+                               f"{name} curve", fix=f"use the {which} profile of this rail", **where)
         lo, hi = curve.S_range
         if not lo - S_SLACK <= profile.S <= hi + S_SLACK:
             raise SurfaceError(f"the {which} profile at S = {profile.S:.6g} m lies outside the track curve "
                                f"[{lo:.6g}, {hi:.6g}] m", fix="check its position and the track curve", **where)
-        mapping = continuing_segments(profile, first if which == "incoming" else last, given, what=which)
-        return cls(profile, which, mapping, first.n_segments, parameterisation)
+        mapping = continuing_segments(profile, sections[0] if which == "incoming" else sections[-1], given,
+                                      what=which)
+        return cls(profile, which, mapping, sections[0].n_segments, parameterisation)
 
     def jet(self, seg, t, nt):
         """The profile's local point and t-derivatives for surface segments ``seg``: (Q, nt + 1, 2),

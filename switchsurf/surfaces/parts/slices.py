@@ -307,7 +307,7 @@ class SliceSet:
         >>> surf.n_segments
         3
         """
-        from ...profile import ProfileSection
+        from ...profile import ProfileSection, check_end_profile
         from ...segments import check_segment_counts, continuing_segments
 
         sections = sorted(sections, key=lambda s: float(s.S))
@@ -326,20 +326,8 @@ class SliceSet:
         ends = []
         for which, prof, given, near in (("incoming", incoming, incoming_segments, sections[0]),
                                           ("outgoing", outgoing, outgoing_segments, sections[-1])):
-            if prof is None:
-                ends.append(None)
-                continue
-            if not isinstance(prof, ProfileSection):
-                raise ProfileError(f"the {which} profile must be a ProfileSection, not {type(prof).__name__}")
-            if prof.curve is not None and curve is not None and prof.curve != curve:
-                raise ProfileError(f"the {which} profile belongs to the {prof.curve} curve, the sections to the "
-                                   f"{curve} curve", section=which, S=float(prof.S),
-                                   fix=f"use the {which} profile of this rail")
-            if (which == "incoming" and not prof.S < near.S) or (which == "outgoing" and not prof.S > near.S):
-                raise ProfileError(f"the {which} profile at S = {prof.S:.6g} m is not "
-                                   f"{'before the first' if which == 'incoming' else 'after the last'} section "
-                                   f"(S = {near.S:.6g} m)", section=which, S=float(prof.S))
-            ends.append((prof, continuing_segments(prof, near, given, what=which)))
+            present = check_end_profile(prof, which, sections, given, error=ProfileError)
+            ends.append((prof, continuing_segments(prof, near, given, what=which)) if present else None)
         S, profiles, features = [], [], []
         rows = [(ends[0][0], ends[0][1])] if ends[0] else []
         rows += [(sec, tuple(range(m))) for sec in sections]
