@@ -28,7 +28,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "switchsurf"
 #: Layer of each top-level module or sub-package; anything new must be placed here.
 LAYERS = {
     "errors": 0, "rotation": 0, "track": 0, "polynomials": 0, "splines": 0, "profile": 0, "segments": 0, "railhead": 0,
-    "pattern": 0, "rules": 0, "progress": 0, "validate": 0, "files": 0, "cleaning": 0,
+    "pattern": 0, "rules": 0, "progress": 0, "validate": 0, "files": 0, "cleaning": 0, "smoothing": 0,
     "surfaces": 1,
     "contact": 2, "io": 2, "export": 2,
     "course": 3,
