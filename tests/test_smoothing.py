@@ -269,3 +269,40 @@ def test_kinks_of_case_28_as_contact_lists_them(shared):
     for ip, (py, pz) in printed.items():
         assert abs(y[ip - 1] - py) <= 0.005 and abs(z[ip - 1] - pz) <= 0.005
     assert find_kinks(y, z).tolist() == [0, y.size - 1]
+
+
+# ----------------------------------------------------------------------------- SliceSet(smooth=)
+
+def test_slice_set_smooths_every_profile_and_moves_its_features():
+    from switchsurf.surfaces.parts import SliceSet
+
+    y, z = noisy_arc()
+    raw = np.stack([-y, -z], 1) / 1000.0                       # a right rail in the track frame (m)
+    s_raw = chord(raw[:, 0], raw[:, 1])
+    feats = np.array([[0.0, s_raw[30], 0.5 * (s_raw[50] + s_raw[51]), np.inf]] * 2)
+    sl = SliceSet.from_arrays([0.0, 1.0], [raw, raw * [1.0, 1.001]], feats, side="right", smooth=0.1)
+    assert sl.smooth == 0.1
+    for k, p in enumerate((raw, raw * [1.0, 1.001])):
+        ys, zs = smooth_profile(p[:, 0] * 1000.0, p[:, 1] * 1000.0, 0.1)
+        assert np.abs(sl.profiles[k] - np.stack([ys, zs], 1) / 1000.0).max() < 1e-15
+    q = sl.profiles[0]
+    s_new = chord(q[:, 0], q[:, 1])
+    assert abs(sl.features[0, 1] - s_new[30]) < 1e-15                        # a feature at a point stays there
+    assert abs(sl.features[0, 2] - 0.5 * (s_new[50] + s_new[51])) < 1e-12    # mid-segment stays mid-segment
+    assert abs(sl.features[0, 3] - s_new[-1]) < 1e-15                        # the end is the smoothed end
+    assert not np.allclose(s_new[-1], s_raw[-1], rtol=1e-4, atol=0)          # the noise is gone: shorter
+    plain = SliceSet.from_arrays([0.0, 1.0], [raw, raw], feats, side="right")
+    assert plain.smooth is None and np.array_equal(plain.profiles[0], raw)
+    assert SliceSet.from_arrays([0.0, 1.0], [raw, raw], feats, smooth=0.0).smooth is None
+    assert sl.moved([0.0, 2.0]).smooth == 0.1 and np.array_equal(sl.moved([0.0, 2.0]).profiles[0], q)
+
+
+def test_slice_set_refuses_a_bad_smooth():
+    from switchsurf.surfaces.parts import SliceSet
+
+    y, z = noisy_arc()
+    raw = np.stack([-y, -z], 1) / 1000.0
+    with pytest.raises(ProfileError, match="smooth"):
+        SliceSet.from_arrays([0.0, 1.0], [raw, raw], smooth=-0.1)
+    with pytest.raises(ProfileError, match="smooth"):
+        SliceSet.from_arrays([0.0, 1.0], [raw, raw], smooth="0.1")

@@ -29,7 +29,8 @@ import numpy as np
 
 from ...cleaning import check_profile
 from ...errors import ProfileError
-from ...validate import choice, real
+from ...smoothing import smooth_profile
+from ...validate import choice, positive, real
 
 __all__ = ["SliceSet"]
 
@@ -75,6 +76,22 @@ def _section_points(sec, side):
     return pts, s[idx]
 
 
+def _smoothed_slice(p, f, lam, where):
+    """Slice points ``p`` (m_k, 2) in metres smoothed as CONTACT smooths (λ in mm³), and features ``f``
+    (m, from the first point) moved with them: a feature at the raw chord length s lies at the same
+    fraction of the same segment, so its new value is the smoothed polyline's chord length there."""
+    ys, zs = smooth_profile(p[:, 0] * 1000.0, p[:, 1] * 1000.0, lam, path=where.get("file"))
+    q = np.stack([ys, zs], axis=1) / 1000.0
+    s_raw = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p, axis=0).T))])
+    s_new = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(q, axis=0).T))])
+    g = f.copy()
+    inside = f <= s_raw[-1]                                      # NaN compares False: stays NaN
+    g[inside] = np.interp(f[inside], s_raw, s_new)
+    beyond = f > s_raw[-1]
+    g[beyond] = s_new[-1] + (f[beyond] - s_raw[-1])              # still beyond the end (inf stays inf)
+    return q, g
+
+
 @dataclass(frozen=True)
 class SliceSet:
     """Slices with features and parts, in switchsurf's track frame (metres).
@@ -115,6 +132,9 @@ class SliceSet:
         has meet it with zero slope in S, and the surface is its sweep beyond.
     source : SlicesFile or None
         The raw file contents.
+    smooth : float or None
+        CONTACT's λ (mm³) the profiles were smoothed with
+        (:func:`switchsurf.smoothing.smooth_profile`), None if not smoothed.
 
     Attributes
     ----------
@@ -138,6 +158,7 @@ class SliceSet:
     repairs: tuple = ()
     plain_ends: tuple = (False, False)
     source: object = field(default=None, repr=False)
+    smooth: float | None = None
 
     # ---------------------------------------------------------- shape
     @property
@@ -193,7 +214,7 @@ class SliceSet:
     @classmethod
     def from_arrays(cls, S, profiles, features=None, *, side="right", u_intpol=1, path=None,
                     files=(), lines=(), feature_lines=(), repairs=(), source=None, kinks=(), accels=(),
-                    plain_ends=(False, False)):
+                    plain_ends=(False, False), smooth=None):
         """Build and check a slice set from arrays in the track frame (metres).
 
         Parameters
@@ -228,21 +249,33 @@ class SliceSet:
         plain_ends : (bool, bool)
             The first (last) slice is a plain rail that continues unchanged
             beyond it (the incoming, outgoing rail).
+        smooth : float, optional
+            Smooth every slice's profile as CONTACT does (``ismooth = 0``)
+            with this λ in mm³ (CONTACT's ``SMOOTH``; its test bank uses 0.1
+            for measured rails): :func:`switchsurf.smoothing.smooth_profile`
+            on the points in mm, after they are checked. The features are
+            moved with the points: a feature at chord length s of the given
+            points lies at the same place on the same segment of the
+            smoothed ones. None (default) or 0 keeps the points.
 
         Returns
         -------
         SliceSet
             The checked set, the last present feature of each slice clipped
-            to its length, negative features made NaN (absent).
+            to its length, negative features made NaN (absent); ``smooth``
+            recorded.
 
         Raises
         ------
         ProfileError
             Positions not increasing, features out of order, absent in the
             middle, beyond the end, fewer than two present, or a part shorter
-            than 1 µm.
+            than 1 µm; ``smooth`` negative or not a number.
         """
         S = real(S, "S", error=ProfileError, file=path)
+        if smooth is not None:
+            smooth = positive(smooth, "smooth", zero=True, unit="mm³", error=ProfileError, example="0.1",
+                              file=path)
         choice(side, "side", ("right", "left"), error=ProfileError, file=path)
         if S.ndim != 1:
             raise ProfileError(f"S must be one-dimensional, got shape {S.shape}", file=path,
@@ -277,6 +310,10 @@ class SliceSet:
                 sy = -1.0 if side == "right" else 1.0
                 check_profile(sy * p[:, 0] * 1000.0, -p[:, 1] * 1000.0, section=k,
                               unit_fix="give the points in metres (y, z)")
+            if smooth:
+                p, F[k] = _smoothed_slice(p, F[k], smooth, dict(file=files[k] if k < len(files) and files[k]
+                                                                 else path))
+                profiles = profiles[:k] + (p,) + profiles[k + 1:]
             L = float(np.sum(np.hypot(*np.diff(p, axis=0).T)))
             act = np.flatnonzero(~np.isnan(F[k]))
             if act.size < 2:
@@ -304,13 +341,13 @@ class SliceSet:
                 raise ProfileError(f"part {f} is {df.min() * 1e6:.3g} µm long, too short to spline",
                                    fix="merge it with a neighbour by removing a feature", **where)
         return cls(S=S, profiles=profiles, features=F, side=side, u_intpol=u_intpol, kinks=tuple(kinks),
-                   plain_ends=tuple(bool(b) for b in plain_ends),
+                   plain_ends=tuple(bool(b) for b in plain_ends), smooth=smooth or None,
                    accels=tuple(accels), files=tuple(files), path=path, lines=tuple(lines),
                    feature_lines=tuple(feature_lines), repairs=tuple(repairs), source=source)
 
     @classmethod
     def from_sections(cls, sections, incoming=None, outgoing=None, *, incoming_segments=None,
-                      outgoing_segments=None):
+                      outgoing_segments=None, smooth=None):
         """The slice set of thesis-mode profile sections, with features at their breakpoints.
 
         This is how a thesis data set (e.g. ``switchsurf.demo.load()``) enters
@@ -336,6 +373,9 @@ class SliceSet:
             profile continues; default: found from the geometry
             (:func:`~switchsurf.segments.continuing_segments`). Only with the
             profile.
+        smooth : float, optional
+            CONTACT's λ (mm³) to smooth every slice with, as
+            :meth:`from_arrays`; None (default) keeps the nodes.
 
         Returns
         -------
@@ -426,7 +466,7 @@ class SliceSet:
             profiles.append(pts)
             features.append(f)
         return cls.from_arrays(S, profiles, np.array(features), side=side,
-                               plain_ends=(ends[0] is not None, ends[1] is not None))
+                               plain_ends=(ends[0] is not None, ends[1] is not None), smooth=smooth)
 
     def segmented(self, pattern=(-1, 1, -1), *, min_turn=None, force=False):
         """A new set whose features split every slice by a curvature-sign pattern.
@@ -516,9 +556,10 @@ class SliceSet:
             ``S`` not increasing strictly, or not one position per slice.
         """
         S = np.asarray(S, dtype=float)
-        return SliceSet.from_arrays(S, self.profiles, self.features, side=self.side, u_intpol=self.u_intpol,
-                                    path=self.path, files=self.files, kinks=self.kinks, accels=self.accels,
-                                    plain_ends=self.plain_ends)
+        moved = SliceSet.from_arrays(S, self.profiles, self.features, side=self.side, u_intpol=self.u_intpol,
+                                     path=self.path, files=self.files, kinks=self.kinks, accels=self.accels,
+                                     plain_ends=self.plain_ends)
+        return replace(moved, smooth=self.smooth)          # the profiles are smoothed already
 
     # ---------------------------------------------------------- CONTACT frame
     def contact_points(self, k):
