@@ -202,11 +202,11 @@ def smooth_section(s, data, lam, weights):
     return data - lam * (Winv @ (Q @ gamma))
 
 
-def smooth_profile(y, z, lam, *, path=None):
+def smooth_profile(y, z, lam, *, path=None, kink_high=KINK_HIGH, kink_low=None, kink_width=KINK_WIDTH):
     """Smooth one profile as CONTACT does for ``ismooth = 0``.
 
-    The profile is split at its kinks (:func:`find_kinks` with CONTACT's
-    defaults 30°, 6°, 2 mm) and each section's y(s) and z(s), s its summed
+    The profile is split at its kinks (:func:`find_kinks`, by default with
+    CONTACT's 30°, 6°, 2 mm) and each section's y(s) and z(s), s its summed
     chord length, replaced by the natural cubic smoothing spline that
     minimises Σ w_i (f(s_i) − d_i)² + λ ∫ f''² ds, with w = 100 at the kinks
     and 1 elsewhere (module docstring for the mathematics and what stays
@@ -225,6 +225,10 @@ def smooth_profile(y, z, lam, *, path=None):
         the points.
     path : path-like, optional
         The file the points came from, for messages.
+    kink_high, kink_low, kink_width : float
+        CONTACT's ``KNKHGH``, ``KNKLOW`` (rad) and ``KNKWID`` (mm) for
+        :func:`find_kinks`; default 30°, ``kink_high``/5 and 2 mm, as
+        CONTACT's. ``kink_high`` ≥ π smooths the profile as one section.
 
     Returns
     -------
@@ -235,7 +239,7 @@ def smooth_profile(y, z, lam, *, path=None):
     Raises
     ------
     ProfileError
-        ``lam`` negative or not a finite number; ``y`` and ``z`` not of one
+        ``lam`` or a kink option negative or not a finite number; ``y`` and ``z`` not of one
         length, fewer than two points, or two successive points in one place
         (the chord length must increase).
 
@@ -250,6 +254,10 @@ def smooth_profile(y, z, lam, *, path=None):
     """
     where = dict(file=None if path is None else str(path))
     lam = positive(lam, "lam", zero=True, unit="mm³", error=ProfileError, example="0.1", **where)
+    high = positive(kink_high, "kink_high", unit="rad", error=ProfileError, example="0.5236", **where)
+    low = high / 5.0 if kink_low is None else positive(kink_low, "kink_low", zero=True, unit="rad",
+                                                          error=ProfileError, example="0.1047", **where)
+    width = positive(kink_width, "kink_width", zero=True, unit="mm", error=ProfileError, example="2.0", **where)
     y = real(y, "y", error=ProfileError, unit="mm", **where).ravel()
     z = real(z, "z", error=ProfileError, unit="mm", **where).ravel()
     if y.size != z.size or y.size < 2:
@@ -263,7 +271,7 @@ def smooth_profile(y, z, lam, *, path=None):
     if lam <= LAMBDA_INTERPOLATE:
         return y.copy(), z.copy()
     s = np.concatenate([[0.0], np.cumsum(ds)])
-    breaks = find_kinks(y, z)
+    breaks = find_kinks(y, z, high=high, low=low, width=width)
     w = np.ones(y.size)
     w[breaks[1:-1]] = KINK_WEIGHT
     out = np.stack([y, z], axis=1)

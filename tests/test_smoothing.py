@@ -306,3 +306,17 @@ def test_slice_set_refuses_a_bad_smooth():
         SliceSet.from_arrays([0.0, 1.0], [raw, raw], smooth=-0.1)
     with pytest.raises(ProfileError, match="smooth"):
         SliceSet.from_arrays([0.0, 1.0], [raw, raw], smooth="0.1")
+
+
+def test_kink_options_reach_the_kink_rule():
+    y, z = corner(noise=0.0)
+    z[42:] += 10.0 * (y[42:] - y[42])                       # two sharp turns 1 mm apart
+    a = smooth_profile(y, z, 1.0)                            # 2 mm window: no kinks, one section
+    one = smooth_section(chord(y, z), np.stack([y, z], 1), 1.0, np.ones(y.size))
+    assert np.abs(np.stack(a, 1) - one).max() < 1e-12
+    b = smooth_profile(y, z, 1.0, kink_width=0.0)           # KNKWID 0: both corners kept
+    assert math.hypot(b[0][40], b[1][40]) < 1e-3
+    c = smooth_profile(y, z, 1.0, kink_high=math.pi)        # no kink can exceed π
+    assert np.abs(np.stack(c, 1) - one).max() < 1e-12
+    with pytest.raises(ProfileError, match="kink_width"):
+        smooth_profile(y, z, 1.0, kink_width=-1.0)
