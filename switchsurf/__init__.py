@@ -21,6 +21,7 @@ from .profile import ProfileSection, ProfileSpline
 from .rules import Breakpoints, CurvatureSign, Pattern
 from .segments import check_segment_counts, segment_profile, sign_changes
 from .railhead import rail_head
+from .smoothing import smooth_profile
 from .surfaces import RunningSurface, SurfaceGrid, SwitchSurface, PartsSurface, SliceSet
 from .io.track import read_track, write_track
 from .io.profiles import read_profiles, write_profiles
@@ -41,7 +42,7 @@ __all__ = [
     "SPLINE_KINDS", "make_spline", "Rx", "Ry", "Rz", "rotation_matrix", "rotation_matrix_partials",
     "angles_from_matrix", "Track", "TrackCurve", "TrackDiagnostics", "ProfileSection", "ProfileSpline",
     "CurvatureSign", "Pattern", "Breakpoints", "check_segment_counts",
-    "segment_profile", "sign_changes", "rail_head",
+    "segment_profile", "sign_changes", "rail_head", "smooth_profile",
     # surfaces
     "RunningSurface", "SurfaceGrid", "SwitchSurface", "PartsSurface", "SliceSet",
     # io and export

@@ -245,12 +245,17 @@ def smooth_profile(y, z, lam, *, path=None, kink_high=KINK_HIGH, kink_low=None, 
 
     Examples
     --------
+    A crown of radius 300 mm measured with 5 µm of noise to 0.01 mm, smoothed
+    as CONTACT's test bank smooths wheels (λ = 10), against the true crown:
+
     >>> import numpy as np
     >>> y = np.linspace(-30.0, 30.0, 121)
-    >>> z = 1e-3 * np.cos(40 * y)                   # 1 µm of ripple on a flat top
-    >>> ys, zs = smooth_profile(y, z, 0.1)
-    >>> bool(np.abs(zs).max() < 0.2e-3)
-    True
+    >>> rng = np.random.default_rng(0)
+    >>> z = np.round(y**2 / 600 + 0.005 * rng.standard_normal(y.size), 2)
+    >>> ys, zs = smooth_profile(y, z, 10.0)
+    >>> rms = lambda yy, zz: np.sqrt(np.mean((zz - yy**2 / 600) ** 2))
+    >>> print(f"{rms(y, z) * 1e3:.1f} µm before, {rms(ys, zs) * 1e3:.1f} µm after")
+    5.6 µm before, 1.9 µm after
     """
     where = dict(file=None if path is None else str(path))
     lam = positive(lam, "lam", zero=True, unit="mm³", error=ProfileError, example="0.1", **where)
