@@ -61,8 +61,11 @@ CONTACT's curve back exactly. switchsurf's profile splines re-parameterise the
 returned points by their own summed chord length and use their own end
 conditions (not-a-knot, across kinks too), so what they build differs from
 CONTACT's spline between the points — by far less than the smoothing moves
-the points (the chord lengths differ only by the noise removed) — but passes
-through the same points.
+the points, since the chord lengths differ only by the noise removed — but
+passes through the same points. On the measured profiles of CONTACT's test
+bank, smoothed as it smooths them, the points move by 15–550 µm and a
+not-a-knot cubic in their own chord length stays within 1 µm of CONTACT's
+curve (``tests/test_smoothing.py``).
 """
 
 from __future__ import annotations

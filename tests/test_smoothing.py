@@ -320,3 +320,27 @@ def test_kink_options_reach_the_kink_rule():
     assert np.abs(np.stack(c, 1) - one).max() < 1e-12
     with pytest.raises(ProfileError, match="kink_width"):
         smooth_profile(y, z, 1.0, kink_width=-1.0)
+
+
+@pytest.mark.parametrize("name, wheel, lam", [("rail_left_iter288.ban", False, 0.1), ("avg_HR.BAN", False, 10.0),
+                                              ("whl_left_iter288.whl", True, 10.0),
+                                              ("Car7216_0001r.whl", True, 10.0), ("guard_rail_test.ban", False, 0.1)])
+def test_downstream_spline_through_the_smoothed_points_stays_on_contacts_curve(shared, name, wheel, lam):
+    """The module docstring's claim: re-parameterised by their own chord length, a not-a-knot cubic through
+    the smoothed points lies within 1 µm of CONTACT's curve (per section, natural, in the input's chord
+    length), while the points themselves moved by far more."""
+    from scipy.spatial import cKDTree
+
+    y, z = contact_points(shared, name, wheel)
+    ys, zs = smooth_profile(y, z, lam)
+    s = chord(y, z)
+    br = find_kinks(y, z)
+    w = np.ones(y.size)
+    w[br[1:-1]] = KINK_WEIGHT
+    theirs = np.concatenate([CubicSpline(s[a:b + 1], smooth_section(s[a:b + 1], np.stack([y, z], 1)[a:b + 1], lam,
+                                                                    w[a:b + 1]), bc_type="natural")(
+        np.linspace(s[a], s[b], 20 * (b - a) + 1)) for a, b in zip(br[:-1], br[1:])])
+    t = chord(ys, zs)
+    ours = CubicSpline(t, np.stack([ys, zs], 1))(np.linspace(0.0, t[-1], 1000 * t.size))   # 0.5 µm apart
+    assert cKDTree(ours).query(theirs)[0].max() < 1e-3
+    assert np.hypot(ys - y, zs - z).max() > 10e-3
