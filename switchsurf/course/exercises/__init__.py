@@ -25,13 +25,13 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ...errors import SwitchSurfError
-from . import chapter01
+from . import chapter01, chapter02, chapter03, chapter04, chapter05
 from .base import Exercise, Verdict, not_answered
 
 __all__ = ["check", "exercises", "exercise", "Exercise", "Verdict"]
 
 #: The chapter modules, in order.
-CHAPTERS = (chapter01,)
+CHAPTERS = (chapter01, chapter02, chapter03, chapter04, chapter05)
 
 
 def exercises(chapter=None):

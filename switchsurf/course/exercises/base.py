@@ -285,7 +285,7 @@ def _real_array(key, answer, what, unit):
     return values, None
 
 
-def array(key, answer, expected, tol, *, shape=None, hint, unit="", mistakes=(), what=None):
+def array(key, answer, expected, tol, *, shape=None, hint, unit="", mistakes=(), what=None, shape_hint=None):
     """Judge an answer that is an array of real numbers: right when every entry is within ``tol``.
 
     Parameters
@@ -308,6 +308,10 @@ def array(key, answer, expected, tol, *, shape=None, hint, unit="", mistakes=(),
         Known wrong answers, each with its own hint; matched within ``tol``.
     what : str, optional
         What the answer is, for messages; by default "an array of shape ...".
+    shape_hint : str, optional
+        The hint for an answer of the wrong shape, where the shape would give
+        part of the answer away (the number of roots, say); by default the
+        message names the shape wanted.
 
     Returns
     -------
@@ -321,7 +325,7 @@ def array(key, answer, expected, tol, *, shape=None, hint, unit="", mistakes=(),
     if verdict is not None:
         return verdict
     if values.shape != shape:
-        return wrong(key, f"the answer should have shape {shape}, yours has shape {values.shape}")
+        return wrong(key, shape_hint or f"the answer should have shape {shape}, yours has shape {values.shape}")
     if np.all(np.abs(values - expected) <= tol):
         return right(key)
     return _mistaken(key, values, mistakes, tol, hint)
