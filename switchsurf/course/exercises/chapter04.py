@@ -1,8 +1,8 @@
 """Exercises of chapter 4, segments: where z'' changes sign (thesis ch. 2.5).
 
 On the demo switch's section at S = 14.5 m, whose z'' flickers across zero:
-every sign change located from z'' at the nodes (harder), the two
-breakpoints that bound segment II once the narrow runs are merged, and the
+every sign change located from z'' at the nodes, the two breakpoints that
+bound segment II once the narrow runs are merged (harder), and the
 turn of the tangent across that segment — the pattern rule's evidence.
 """
 
@@ -50,12 +50,14 @@ def _valley():
 
 def _breakpoints(answer):
     raw = _raw()
-    first_run_end = (raw[0], raw[1])
     return array("4.2", answer, _valley(), 1e-3, unit="mm", what="the two ends (low, high) of segment II",
-                 hint="list the runs of one sign of z'' between the sign changes and their widths: a run "
-                      "narrower than 1 mm is merged into its neighbours",
-                 mistakes=((first_run_end, "the narrow runs just beyond the second sign change are part "
-                                           "of the valley: merge every run narrower than 1 mm"),
+                 hint="list the runs of one sign of z'' between the sign changes with their widths and the "
+                      "turn of θ = arctan z' across each; merge the narrow one that turns least first, then "
+                      "look again",
+                 mistakes=(((raw[0], raw[1]), "the runs narrower than 1 mm just beyond the second sign change "
+                                              "are merged too, one at a time"),
+                           ((raw[0], raw[3]), "merge the narrow run whose tangent turns least first, not the "
+                                              "narrowest"),
                            (np.asarray(_valley()) / 1000, "those are metres; the task asks for mm")))
 
 
@@ -77,10 +79,10 @@ def _evidence(answer):
 
 EXERCISES = (
     Exercise("4.1", "Every sign change of z''", "Locate every sign change of z'' on the section at "
-             "S = 14.5 m from z'' at its nodes (z'' is linear between nodes).", _changes, "1e-6 mm",
-             harder=True),
-    Exercise("4.2", "The breakpoints of segment II", "Merge the runs of z'' narrower than 1 mm and give the "
-             "two ends of the valley, segment II, of the same section.", _breakpoints, "1e-3 mm"),
+             "S = 14.5 m from z'' at its nodes (z'' is linear between nodes).", _changes, "1e-6 mm"),
+    Exercise("4.2", "The breakpoints of segment II", "Merge the runs of z'' narrower than 1 mm, the one whose "
+             "tangent turns least first, and give the two ends of the valley, segment II.", _breakpoints,
+             "1e-3 mm", harder=True),
     Exercise("4.3", "The evidence of the valley", "The turn of the tangent angle θ = arctan z' across "
              "segment II of the same section.", _evidence, "1e-6 rad"),
 )

@@ -21,7 +21,7 @@ NODE_SECTION, NODE_SEGMENT, NODE_T = 3, 1, 0.3
 #: 5.2: the S (m) of the interpolated point of segment II at t = 0.3.
 POINT_S = 13.0
 #: 5.3: segment, t and S (m) of the normal.
-NORMAL_AT = (0, 0.5, 12.0)
+NORMAL_AT = (2, 0.25, 16.5)
 
 
 @lru_cache(maxsize=None)
@@ -79,6 +79,6 @@ EXERCISES = (
              "section at S = 9 m: y = (1 − t)·y_start + t·y_end, z = z_k(y).", _node, "1e-6 mm"),
     Exercise("5.2", "The interpolated point", "Interpolate the nodes of t = 0.3 in segment II along the "
              "track with cubic splines in S and evaluate at S = 13 m.", _point, "1e-6 mm"),
-    Exercise("5.3", "The normal by finite differences", "Compute the surface's unit normal at segment I, "
-             "t = 0.5, S = 12 m from central differences of its points.", _normal, "1e-6", harder=True),
+    Exercise("5.3", "The normal by finite differences", "Compute the surface's unit normal at segment III, "
+             "t = 0.25, S = 16.5 m from central differences of its points.", _normal, "1e-6", harder=True),
 )
