@@ -319,9 +319,8 @@ def test_the_stub_is_not_answered_yet(key):
 
 def test_an_unknown_key_is_an_error_naming_the_keys():
     for key in ("9.9", "1.0", "11.1", 1.1, None, ""):
-        with pytest.raises(ss.SwitchSurfError, match=r"there is no exercise .*1\.1, 1\.2") as err:
+        with pytest.raises(ss.SwitchSurfError, match=r"unknown exercise key .*not one of '1\.1', '1\.2'"):
             ss.course.check(key, 1.0)
-        assert "N.k" in str(err.value)
 
 
 def test_the_course_exposes_the_check_without_loading_the_exercises_on_import():

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ...errors import SwitchSurfError
+from ...validate import choice
 from . import chapter01, chapter02, chapter03, chapter04, chapter05
 from .base import Exercise, Verdict, not_answered
 
@@ -67,13 +67,10 @@ def exercise(key):
     Raises
     ------
     SwitchSurfError
-        When no exercise has that key; the message lists the keys there are.
+        When no exercise has that key (``"N.k"``, a string); the message lists the keys there are.
     """
     by_key = {ex.key: ex for ex in exercises()}
-    if not isinstance(key, str) or key.strip() not in by_key:
-        known = ", ".join(by_key)
-        raise SwitchSurfError(f"there is no exercise {key!r}", fix=f'use a key "N.k" of one of: {known}')
-    return by_key[key.strip()]
+    return by_key[choice(key.strip() if isinstance(key, str) else key, "exercise key", tuple(by_key))]
 
 
 def check(key, answer):
