@@ -369,12 +369,12 @@ def test_the_probe_is_large_enough():
 def test_decimal_commas_are_read_with_decimal_comma(tmp_path):
     p = tmp_path / "c.txt"
     p.write_text(PLAIN_COMMA)
-    got = ss.read_txt(p, decimal=",")
+    got = ss.read_txt(p, decimal=",", mirror_z=False)         # z rises end to end: not a rail head to orient
     np.testing.assert_array_equal(got.y, [12.5, 13.0, 13.5])
     np.testing.assert_array_equal(got.z, [3.25, 3.5, 3.75])
     p.write_text("12,5;3,25\n13,0;3,5\n")                    # European CSV: ';' between the columns
-    np.testing.assert_array_equal(ss.read_txt(p, decimal=",").z, [3.25, 3.5])
-    assert ss.read_contact_profile(p, decimal=",").n_points == 2
+    np.testing.assert_array_equal(ss.read_txt(p, decimal=",", mirror_z=False).z, [3.25, 3.5])
+    assert ss.read_contact_profile(p, decimal=",", mirror_z=False).n_points == 2
 
 
 def test_decimal_commas_in_every_field_format(tmp_path):
@@ -399,9 +399,9 @@ def test_decimal_commas_in_every_field_format(tmp_path):
 def test_commas_as_separators_read_as_before(tmp_path):
     p = tmp_path / "c.txt"
     p.write_text("1.5,2.5\n3.5, 4.5\n5.5 ,6.5\n")
-    np.testing.assert_array_equal(ss.read_txt(p).z, [2.5, 4.5, 6.5])
+    np.testing.assert_array_equal(ss.read_txt(p, mirror_z=False).z, [2.5, 4.5, 6.5])
     p.write_text("1,2\n3,4\n")                               # ambiguous by default; decimal='.' says commas separate
-    np.testing.assert_array_equal(ss.read_txt(p, decimal=".").y, [1.0, 3.0])
+    np.testing.assert_array_equal(ss.read_txt(p, decimal=".", mirror_z=False).y, [1.0, 3.0])
 
 
 def test_columns_choose_y_and_z(tmp_path):
@@ -410,11 +410,11 @@ def test_columns_choose_y_and_z(tmp_path):
     got = ss.read_txt(p, columns=(1, 2))
     np.testing.assert_array_equal(got.y, [-30.0, 0.0, 30.0])
     np.testing.assert_array_equal(got.z, [10.0, 0.0, 10.0])
-    swapped = ss.read_contact_profile(p, columns=(2, 1))
+    swapped = ss.read_contact_profile(p, columns=(2, 1), mirror_z=False)
     np.testing.assert_array_equal(swapped.y, [10.0, 0.0, 10.0])
     w = tmp_path / "w.txt"
     w.write_text("\n".join(f"0 {r}" for r in ARC.splitlines()))
-    assert ss.read_wheel(w, columns=(1, 2)).y.size == 13
+    assert ss.read_wheel(w, columns=(1, 2), mirror_z=False).y.size == 13
 
 
 def test_simpack_weight_column_stays_allowed(tmp_path):

@@ -28,6 +28,7 @@ def _miniprof_points(path):
             seen_blank = True
             continue
         if seen_blank:
+            words = raw.lstrip().lstrip('"').split()        # a '"' mark flags a point (MiniProf)
             out.append((ln, float(words[0]), float(words[1])))
     return out
 
@@ -66,8 +67,10 @@ def _z_down_copy(path, tmp_path):
         if not words:
             seen_blank = True
         elif seen_blank:
+            mark = '"' if raw.lstrip().startswith('"') else ""
+            words = raw.lstrip().lstrip('"').split()
             words[1] = repr(-float(words[1]))
-            raw = " ".join(words)
+            raw = mark + " ".join(words)
         out.append(raw)
     q = tmp_path / path.name
     q.write_text("\n".join(out) + "\n")
@@ -253,27 +256,258 @@ def test_older_dialect_header_is_not_data(tmp_path):
 
 # ------------------------------------------------------------------ orientation
 
+#: Every file of the shared set: (name, what it is).
+FILES = [("avg_HR.BAN", "rail"), ("rail_left_iter288.ban", "rail"), ("guard_rail_test.ban", "rail"),
+         ("site_b_hr.prr", "rail"), ("circ_r300.prr", "rail"), ("Car7216_0001r.whl", "wheel"),
+         ("Car7358_0001r.whl", "wheel"), ("avg_wheel.whl", "wheel"), ("whl_left_iter288.whl", "wheel"),
+         ("worn_high_mileage.prw", "wheel")]
+
+
+def test_the_list_is_the_shared_set(shared):
+    on_disk = {p.name for p in (shared / MEASURED).iterdir() if p.suffix != ".md"}
+    assert on_disk == {name for name, _ in FILES}
+
+
+def _head_is_up(y, z):
+    """A rail head in CONTACT's frame (z down): its top, the least z, inside the profile, both ends at least
+    1 mm below it, and z(y) convex there (a minimum: the parabola through the top and its neighbours opens
+    downwards in z, i.e. z'' > 0)."""
+    i = int(np.argmin(z))
+    assert 0.02 * z.size < i < 0.98 * z.size
+    assert z[i] < min(z[0], z[-1]) - 1.0
+    j = np.flatnonzero(np.abs(y - y[i]) < 3.0)
+    assert np.polyfit(y[j] - y[i], z[j], 2)[0] > 0
+
+
+@pytest.mark.parametrize("name, kind", FILES)
+def test_every_measured_file_loads_right_side_up_with_its_reader_and_defaults(shared, name, kind):
+    path = shared / MEASURED / name
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        if kind == "rail":
+            prof = ss.read_contact_profile(path)
+            _head_is_up(prof.y, prof.z)
+        else:
+            w = ss.read_wheel(path)
+            # the flange is the lowest part of a wheel: in the track frame (z up) its tip, the least z_w,
+            # lies inside the profile, below both ends (the back of the flange, the field side) and more
+            # than 20 mm below the tread, where most of the points lie
+            i = int(np.argmin(w.z))
+            assert 0 < i < w.z.size - 1 and w.z[i] < min(w.z[0], w.z[-1]) - 0.005
+            assert w.z[i] < np.median(w.z) - 0.020
+    msgs = _messages(rec)
+    assert len(msgs) <= 1 and all(m.startswith(f"{path}: ") for m in msgs)     # once, naming the file
+    mirrored = name in Z_UP
+    assert any("z pointed up" in m for m in msgs) == mirrored
+
+
+def test_the_guard_rail_follows_its_own_design_arcs_read_z_down(shared):
+    """The file's header gives its design (MPD1, MPD2: arcs of radius 60 and 250 mm about (-47.6505, -60) and
+    (-47.6505, -250), the crown at Y = 0: the file's Y points up). Read z down, the running rail's top lies on
+    those arcs with their centres below it: z = R - sqrt(R² - (y + 47.6505)²)."""
+    path = shared / MEASURED / "guard_rail_test.ban"
+    with pytest.warns(SwitchSurfWarning, match="z pointed up"):
+        prof = ss.read_ban(path)
+    assert prof.header["MPD1"].split()[:4] == ["A", "-47.6505", "-60", "60"]
+    assert prof.header["MPD2"].split()[:4] == ["A", "-47.6505", "-250", "250"]
+    for lo, hi, r in ((-66.0, -47.7, 60.0), (-47.6, -13.0, 250.0)):
+        m = (prof.y > lo) & (prof.y < hi)
+        assert m.sum() > 50
+        np.testing.assert_allclose(prof.z[m], r - np.sqrt(r * r - (prof.y[m] + 47.6505) ** 2), rtol=0, atol=1e-4)
+    # and the flangeway between the two heads is the deepest place, 48 mm below them
+    assert 40.0 < prof.z.max() and 0.3 < np.argmax(prof.z) / prof.z.size < 0.7
+
+
+def test_the_worn_wheel_has_the_flange_height_miniprof_measured(shared):
+    """whl_left_iter288.whl's header: Sh = 28.3512 mm, MiniProf's flange height (the flange tip below the
+    tread's datum 70 mm from the back of the flange, y_c = 70): read flange down, the same height."""
+    path = shared / MEASURED / "whl_left_iter288.whl"
+    prof = ss.read_contact_profile(path)
+    assert float(prof.header["Sh"]) == 28.3512
+    tip = int(np.argmax(prof.z))
+    tread = prof.y > prof.y[tip] + 10.0
+    assert prof.z[tip] - np.interp(70.0, prof.y[tread], prof.z[tread]) == pytest.approx(28.3512, abs=0.01)
+
 
 @pytest.mark.parametrize("name", Z_UP)
-def test_a_rail_whose_z_points_up_is_refused_and_read_right_side_up_when_asked(shared, tmp_path, name):
-    """CONTACT's rule for rails (z falls from the ends towards the middle): these files point z up."""
+def test_an_automatic_mirror_is_warned_once_and_explicit_values_override(shared, name):
     path = shared / MEASURED / name
+    raw = _miniprof_points(path)
+    with pytest.warns(SwitchSurfWarning) as rec:
+        auto = ss.read_ban(path)
+    msgs = _messages(rec)
+    assert len(msgs) == 1 and msgs[0].startswith(f"{path}: ") and "z pointed up" in msgs[0]
+    assert "pass mirror_z=False to read it as written" in msgs[0]
+    _same_as_file(auto, raw, z_sign=-1.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)     # explicit: nothing decided, nothing said
+        asked = ss.read_ban(path, mirror_z=True)
+        as_written = ss.read_ban(path, mirror_z=False)
+    np.testing.assert_array_equal(asked.z, auto.z)
+    _same_as_file(as_written, raw)
+    np.testing.assert_array_equal(-as_written.z, auto.z)     # mirrored twice is the original
+
+
+@pytest.mark.parametrize("name", Z_UP)
+def test_a_z_down_copy_reads_as_the_z_up_original(shared, tmp_path, name):
+    """The same rail written z up (the file) and z down (its copy with Y negated) reads the same, silently
+    for the copy."""
+    path = shared / MEASURED / name
+    with pytest.warns(SwitchSurfWarning, match="z pointed up"):
+        up = ss.read_ban(path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)
+        down = ss.read_ban(_z_down_copy(path, tmp_path))
+    np.testing.assert_array_equal(up.y, down.y)
+    np.testing.assert_array_equal(up.z, down.z)
+
+
+def _rail_points():
+    """A rail head (mm, CONTACT's frame, z down): a 300 mm crown arc between two 80° gauge and field faces."""
+    y = np.linspace(-35.0, 35.0, 141)
+    z = 300.0 - np.sqrt(300.0 ** 2 - y ** 2)
+    sides = np.linspace(0.5, 30.0, 30)
+    return (np.concatenate([-35.0 - sides[::-1] * 0.18, y, 35.0 + sides * 0.18]),
+            np.concatenate([z[0] + sides[::-1], z, z[-1] + sides]))
+
+
+def _wheel_points():
+    """A flanged wheel (mm, CONTACT's frame: y_c from the flange back to the field side, z down): the back of
+    the flange rising to a round tip 28 mm below the tread, then a 1:40 cone."""
+    t = np.linspace(0.0, np.pi, 61)
+    flange_y, flange_z = 15.0 - 12.0 * np.cos(t), 16.0 + 12.0 * np.sin(t)    # back (z = 16) - tip (28) - root
+    back = np.linspace(-20.0, 15.0, 20)[:-1]
+    tread_y = np.linspace(28.0, 130.0, 103)
+    tread_z = np.interp(tread_y, [28.0, 40.0, 130.0], [16.0, 1.0, -1.0])
+    return (np.concatenate([np.full(back.size, 3.0), flange_y, tread_y[1:]]),
+            np.concatenate([back, flange_z, tread_z[1:]]))
+
+
+def _write(path, y, z):
+    if path.suffix in (".ban", ".whl"):
+        path.write_text("ColumnDef=X,Y\n\n" + "".join(f"{float(a)!r} {float(b)!r}\n" for a, b in zip(y, z)))
+    else:
+        path.write_text("".join(f"{float(a)!r} {float(b)!r}\n" for a, b in zip(y, z)))
+    return path
+
+
+@pytest.mark.parametrize("ext", [".ban", ".txt"])
+def test_a_synthetic_rail_written_z_up_and_z_down_reads_the_same(tmp_path, ext):
+    y, z = _rail_points()
+    _head_is_up(y, z)                                         # the truth: written z down
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)
+        down = ss.read_contact_profile(_write(tmp_path / f"down{ext}", y, z))
+    with pytest.warns(SwitchSurfWarning, match="z pointed up") as rec:
+        up = ss.read_contact_profile(_write(tmp_path / f"up{ext}", y, -z))
+    assert len(_messages(rec)) == 1
+    for prof in (down, up):
+        np.testing.assert_array_equal(prof.y, y)
+        np.testing.assert_array_equal(prof.z, z)
+    # the slices reader takes each profile so too
+    for name in ("down", "up"):
+        (tmp_path / f"{name}.slcs").write_text(f" 0.0 1.0\n 2\n 1 0 0\n 1\n 0.0 '{name}{ext}'\n"
+                                               f" 10.0 '{name}{ext}'\n")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SwitchSurfWarning)
-        with pytest.raises(DataFormatError, match="z points up in this rail file") as exc:
-            miniprof.read_ban(path)
-        assert "mirror_z=True" in str(exc.value) and str(path) in str(exc.value)
-        prof = miniprof.read_ban(path, mirror_z=True)
-        # right side up in CONTACT's frame (z down): the top, the least z, lies above both ends
-        assert prof.z.min() < min(prof.z[0], prof.z[-1]) - 1.0 and not miniprof.z_points_up(prof.z)
-        with pytest.raises(DataFormatError, match="z points up"):
-            ss.read_slices(_slices_file(tmp_path, path))            # the slices take no mirror: refused, not upside down
+        a, b = ss.read_slices(tmp_path / "down.slcs"), ss.read_slices(tmp_path / "up.slcs")
+    np.testing.assert_array_equal(a.profiles[0], b.profiles[0])
+    assert b.repairs and all("z pointed up" in r for r in b.repairs) and not a.repairs
 
 
-def test_a_rail_that_points_down_is_read_as_written_and_mirror_z_refused():
-    path = ss.demo.contact_path("MBench_UIC60_v3.ban")
-    prof = miniprof.read_ban(path)
-    assert prof.z.min() < min(prof.z[0], prof.z[-1]) - 1.0
-    with pytest.raises(DataFormatError, match="turns this rail upside down"):
-        miniprof.read_ban(path, mirror_z=True)
-    assert not miniprof.z_points_up(prof.z) and miniprof.z_points_up(-prof.z)
+@pytest.mark.parametrize("ext", [".whl", ".txt"])
+def test_a_synthetic_wheel_written_z_up_and_z_down_reads_the_same(tmp_path, ext):
+    y, z = _wheel_points()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)
+        down = ss.read_wheel(_write(tmp_path / f"down{ext}", y, z))
+    with pytest.warns(SwitchSurfWarning) as rec:
+        up = ss.read_wheel(_write(tmp_path / f"up{ext}", y, -z))
+    msgs = _messages(rec)
+    assert len(msgs) == 1 and "z pointed up" in msgs[0] and "CONTACT's rule for wheels" in msgs[0]
+    np.testing.assert_array_equal(up.y, down.y)
+    np.testing.assert_array_equal(up.z, down.z)
+    # the truth: the flange tip (y_c = 15, z_c = 28) is the wheel's lowest point, 28 mm below the origin
+    i = int(np.argmin(down.z))
+    assert (down.y[i], down.z[i]) == pytest.approx((-0.015, -0.028), abs=1e-9)
+
+
+def test_simpack_is_taken_as_written_never_guessed(tmp_path):
+    """A concave profile (a groove, or a rail the rule would call upside down) is kept as the SIMPACK file
+    writes it; the same points as plain text are turned over by CONTACT's rule, which SIMPACK files skip."""
+    y, z = _rail_points()
+    r = tmp_path / "groove.prr"
+    ss.write_prr(r, y, -z)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)
+        prof = ss.read_prr(r)
+        np.testing.assert_array_equal(prof.z, -z)
+        np.testing.assert_array_equal(ss.read_contact_profile(r).z, -z)
+        np.testing.assert_array_equal(ss.read_prr(r, mirror_z=True).z, z)       # asked: mirrored
+    with pytest.warns(SwitchSurfWarning, match="z pointed up"):
+        np.testing.assert_array_equal(ss.read_txt(_write(tmp_path / "groove.txt", y, -z)).z, z)
+
+
+def test_mirror_y_negates_y_once_and_twice_is_the_original(shared, tmp_path):
+    path = shared / MEASURED / "avg_HR.BAN"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SwitchSurfWarning)
+        plain = ss.read_ban(path)
+        flipped = ss.read_ban(path, mirror_y=True)
+    np.testing.assert_array_equal(flipped.y, -plain.y)
+    np.testing.assert_array_equal(flipped.z, plain.z)
+    y, z = _rail_points()
+    q = _write(tmp_path / "r.txt", -y, z)
+    np.testing.assert_array_equal(ss.read_txt(q, mirror_y=True).y, y)
+
+
+def test_mirror_y_then_side_left_is_one_mirror_not_two(shared, tmp_path):
+    """CONTACT reads rail_left_iter288.ban with MIRRORY = 1 (eve70a/CONTACT, testbank/testbank.inp, the cases
+    'rail with dents'): the file's y runs towards the gauge side. mirror_y=True brings it to CONTACT's frame
+    (y_c to the field side); side= is the second, separate mirror, into the track frame (right: y = -y_c,
+    left: y = +y_c). The left rail, read so, lies as y = -y_file / 1000; side="left" alone (no mirror_y) is
+    the mirror image of that, not the same rail."""
+    path = shared / MEASURED / "rail_left_iter288.ban"
+    _slices_file(tmp_path, path)
+    raw = np.array([p[1] for p in _miniprof_points(path)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SwitchSurfWarning)
+        np.testing.assert_array_equal(ss.read_ban(path, mirror_y=True).y, -raw)
+        left = ss.read_slices(tmp_path / "s.slcs", side="left", mirror_y=True)
+        left_unmirrored = ss.read_slices(tmp_path / "s.slcs", side="left")
+        right = ss.read_slices(tmp_path / "s.slcs", mirror_y=True)
+    assert left.profiles[0].shape[0] == raw.size
+    assert sorted(left.profiles[0][:, 0]) == sorted(-raw / 1000.0)
+    assert sorted(left_unmirrored.profiles[0][:, 0]) == sorted(raw / 1000.0)
+    assert sorted(right.profiles[0][:, 0]) == sorted(raw / 1000.0)
+
+
+def test_slices_of_a_z_up_rail_load_right_side_up_with_one_warning(shared, tmp_path):
+    path = shared / MEASURED / "avg_HR.BAN"
+    s = _slices_file(tmp_path, path)
+    with pytest.warns(SwitchSurfWarning) as rec:
+        up = ss.read_slices(s)
+    msgs = _messages(rec)
+    assert len(msgs) == 1 and msgs[0].startswith(f"{s}: ")
+    assert msgs[0].count("z pointed up") == 2 and msgs[0].count("zig-zag") == 2
+    (tmp_path / "down").mkdir()
+    down_copy = _z_down_copy(path, tmp_path / "down")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SwitchSurfWarning)
+        down = ss.read_slices(_slices_file(tmp_path / "down", down_copy))
+    np.testing.assert_array_equal(up.profiles[0], down.profiles[0])
+    # the track frame, z up: the crown is the highest point, the gauge face's foot below it
+    z = up.profiles[0][:, 1]
+    assert z.max() > max(z[0], z[-1]) + 0.001
+
+
+def test_a_wheel_file_read_by_read_ban_as_a_rail_says_so(shared):
+    """The rule is the profile's kind: a MiniProf wheel is a wheel by its extension; kind='rail' asks for the
+    rail's rule (which would turn the wheel over, and says so)."""
+    path = shared / MEASURED / "whl_left_iter288.whl"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", SwitchSurfWarning)
+        as_wheel = ss.read_ban(path)
+    with pytest.warns(SwitchSurfWarning, match="CONTACT's rule for rails"):
+        as_rail = ss.read_ban(path, kind="rail")
+    np.testing.assert_array_equal(as_rail.z, -as_wheel.z)

@@ -27,7 +27,7 @@ def test_ban_is_the_mirror_of_the_prr():
 def test_ban_offsets_columns_and_counts(tmp_path):
     p = tmp_path / "a.ban"
     p.write_text("XYPoints=3\nXOffset=1.5\nYOffset=-2\nColumnDef=Y,X\n\n1 10\n\"2 20\n3 30\n")
-    b = miniprof.read_ban(p)
+    b = miniprof.read_ban(p, mirror_z=False)       # z rises end to end: no rail head for CONTACT's rule to orient
     np.testing.assert_array_equal(b.y, [11.5, 21.5, 31.5])
     np.testing.assert_array_equal(b.z, [-1.0, 0.0, 1.0])
     np.testing.assert_array_equal(b.flags, [False, True, False])
@@ -47,7 +47,7 @@ def test_ban_line_too_short_for_its_columns_names_file_and_line(tmp_path):
         miniprof.read_ban(p)
     assert (exc.value.file, exc.value.line) == (str(p), 4) and exc.value.fix
     p.write_text("ColumnDef=X,Y,Flag\n\n1 10\n2 20\n")       # columns after X and Y may be missing
-    np.testing.assert_array_equal(miniprof.read_ban(p).y, [1.0, 2.0])
+    np.testing.assert_array_equal(miniprof.read_ban(p, mirror_z=False).y, [1.0, 2.0])
     p.write_text("ColumnDef=A,B\n\n1 10\n")
     with pytest.raises(DataFormatError, match="no X and Y column") as exc:
         miniprof.read_ban(p)

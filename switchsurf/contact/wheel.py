@@ -204,7 +204,8 @@ class WheelProfile:
                 f"y_w = {ylo * 1000:.4g}..{yhi * 1000:.4g} mm)")
 
 
-def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None, decimal=None, columns=None):
+def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None, decimal=None, columns=None, mirror_y=None,
+               mirror_z=None, smooth=None):
     """Read a wheel profile file into a :class:`WheelProfile`.
 
     The file is read by :func:`switchsurf.io.wheels.read_wheel_points` (io
@@ -236,6 +237,20 @@ def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None, decimal=N
     columns : (int, int), optional
         For a plain-text file of more than two columns: the columns (from 0)
         of y and z.
+    mirror_y : bool or None
+        True: negate the file's y_c before ``side`` applies (a file whose y
+        runs towards the flange instead of the field side). A left wheel
+        whose file is in CONTACT's frame (every MiniProf wheel) takes
+        ``side="left"``, not this. None or False: as written; never guessed.
+    mirror_z : bool or None
+        None (default): MiniProf and plain-text files are turned flange down
+        by CONTACT's rule for wheels (warned; refused where the rule cannot
+        decide), SIMPACK files read as written. True: negate z_c; False: as
+        written.
+    smooth : float or None
+        CONTACT's λ: the profile, repaired and oriented, is smoothed by
+        :func:`switchsurf.smoothing.smooth_profile` in CONTACT's frame (mm).
+        None: not smoothed.
 
     Returns
     -------
@@ -245,19 +260,34 @@ def read_wheel(path, nominal_radius=0.46, side="right", *, scale=None, decimal=N
     ------
     DataFormatError
         The file does not exist (named) or cannot be read; a rail profile;
-        ``scale``, ``decimal`` or ``columns`` that are not valid.
+        an orientation CONTACT's rule cannot decide; ``scale``, ``decimal``,
+        ``columns``, ``mirror_y``, ``mirror_z`` or ``smooth`` that are not
+        valid.
     ProfileError
         A nominal radius that is not positive or is surely in mm, an unknown
         side, or points that do not make a profile (see :class:`WheelProfile`).
+
+    Warns
+    -----
+    SwitchSurfWarning
+        Once, naming the file: what the reader guessed (a unit, z mirrored)
+        and what was repaired.
     """
     path = as_path(path)
     _check_radius(nominal_radius, path)
     _check_side(side, path)
-    points = read_wheel_points(path, side, scale=scale, decimal=decimal, columns=columns)
+    points = read_wheel_points(path, side, scale=scale, decimal=decimal, columns=columns, mirror_y=mirror_y,
+                               mirror_z=mirror_z, smooth=smooth)
     try:
-        return WheelProfile(points.y, points.z, nominal_radius, side, path=path, lines=points.lines)
+        if not points.notes:
+            return WheelProfile(points.y, points.z, nominal_radius, side, path=path, lines=points.lines)
+        with warnings.catch_warnings():     # its repairs are said below, with the reader's notes: one warning
+            warnings.simplefilter("ignore", SwitchSurfWarning)
+            wheel = WheelProfile(points.y, points.z, nominal_radius, side, path=path, lines=points.lines)
     except ProfileError as exc:
         if exc.fix != _UNIT_FIX:
             raise
         raise ProfileError(exc.what, file=exc.file, line=exc.line,
                            fix="give scale= (mm per file unit: 1000 for metres, 1 for mm)") from None
+    warnings.warn(f"{path}: " + "; ".join(points.notes + wheel.repairs), SwitchSurfWarning, stacklevel=2)
+    return wheel

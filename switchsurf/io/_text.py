@@ -48,6 +48,10 @@ class ProfileData:
         MiniProf ``"`` marks.
     header_lines : dict
         1-based line of each header key, for messages.
+    notes : tuple of str
+        What the reader did beyond reading, one sentence each, for the one
+        warning of the file: a repair (``XYPoints`` one off, a zig-zag
+        merged), z mirrored by the automatic rule, a unit guessed, smoothing.
     """
 
     y: np.ndarray
@@ -59,6 +63,7 @@ class ProfileData:
     scale: float = 1.0
     flags: np.ndarray | None = None
     header_lines: dict = field(default_factory=dict)
+    notes: tuple = ()
 
     @property
     def n_points(self):

@@ -26,15 +26,15 @@ one warning), as CONTACT reads it.
 from __future__ import annotations
 
 import os
-import warnings
 from typing import NamedTuple
 
 import numpy as np
 
 from ..validate import flag
-from ..errors import DataFormatError, SwitchSurfWarning
+from ..errors import DataFormatError
 from ..files import as_path
 from ._text import ProfileData, check_decimal, parse_numbers, read_lines
+from .orientation import check_kind, check_mirror, check_smooth, orient, smoothed, warn_notes, z_points_up
 
 __all__ = ["read_ban", "z_points_up"]
 
@@ -197,67 +197,38 @@ def _offset(content, key, path, decimal):
     return 0.0
 
 
-def z_points_up(z):
-    """Whether a rail profile's z (CONTACT's frame: positive downwards) points up instead.
-
-    CONTACT's rule for rails (``check_z_pos_down``): z must fall from the
-    profile's ends towards its middle (the sides of a head lie below its
-    crown). Near each end, the first change of z larger than 0.1 % of the
-    profile's height range says which way it goes; where the two ends
-    disagree the file is taken as it is, and where neither says, the file
-    points up when its least z lies within the first or last 10 % of the
-    points.
-
-    Parameters
-    ----------
-    z : array_like, shape (n,)
-        Vertical coordinates in file order (mm).
-
-    Returns
-    -------
-    bool
-        True when z points up (the profile is upside down in CONTACT's frame).
-    """
-    z = np.asarray(z, dtype=float)
-    n = z.size
-    tol = 1e-3 * max(1e-5, float(z.max() - z.min()))
-
-    def first_change(rng, edge):
-        for i in rng:
-            dz = z[i] - z[edge]
-            if abs(dz) > tol:
-                return 1 if dz > 0 else -1
-        return 0
-
-    start = first_change(range(1, max(int(round(0.1 * n)), 2)), 0)
-    end = first_change(range(n - 2, min(int(round(0.9 * n)), n - 2) - 1, -1), n - 1)
-    if start == end or end == 0:
-        up = start
-    elif start == 0:
-        up = end
-    else:
-        up = -1
-    if up == 0:
-        i = int(np.argmin(z))
-        up = 1 if (i < 0.1 * n or i > 0.9 * n) else -1
-    return up == 1
+def _kind(path, kind):
+    """The profile's kind: as given, else by MiniProf's extensions (``.whl`` a wheel, anything else a rail)."""
+    return kind or ("wheel" if os.path.splitext(path)[1].lower() == ".whl" else "rail")
 
 
-def read_ban(path, *, mirror_y=False, mirror_z=False, decimal=None):
-    """Read a MiniProf ASCII profile (``.ban`` rail, ``.whl`` wheel).
+def read_ban(path, *, mirror_y=None, mirror_z=None, kind=None, smooth=None, warn=True, decimal=None):
+    """Read a MiniProf ASCII profile (``.ban`` rail, ``.whl`` wheel) in CONTACT's frame (mm, z down).
 
     Parameters
     ----------
     path : str or os.PathLike
         The file.
-    mirror_y : bool
-        Change the sign of y after reading (MiniProf measures each rail from
-        its own side; the Manchester benchmark's ``.ban`` is the y-mirror of
-        its ``.prr``).
-    mirror_z : bool
-        Change the sign of z after reading: for a rail file whose z points up
-        (:func:`z_points_up`). A rail whose z points up is refused without
-        it, and one that mirroring would turn upside down is refused with it.
+    mirror_y : bool or None
+        True: change the sign of y (a file whose y runs towards the gauge
+        side, CONTACT's ``MIRRORY = 1``: ``avg_HR.BAN`` of its test bank;
+        the Manchester benchmark's ``.ban`` is the y-mirror of its ``.prr``).
+        None or False: y as written. Never guessed
+        (:mod:`switchsurf.io.orientation`).
+    mirror_z : bool or None
+        None (default): CONTACT's rule decides — a rail's crown up, a
+        wheel's flange down, whichever way the file points z; an automatic
+        mirror is warned, and a profile the rule cannot decide is refused.
+        True: change the sign of z; False: z as written.
+    kind : {None, "rail", "wheel"}
+        Which rule decides z: None takes MiniProf's extensions (``.whl`` a
+        wheel, ``.ban`` a rail).
+    smooth : float or None
+        CONTACT's λ: the profile, repaired and oriented, is smoothed by
+        :func:`switchsurf.smoothing.smooth_profile` (mm). None: not smoothed.
+    warn : bool
+        Warn, once, what was repaired or decided (see Warns); False leaves
+        it in ``notes`` for the caller.
     decimal : {None, ".", ","}
         How commas are read (see ``parse_numbers`` in ``switchsurf.io._text``):
         None refuses a comma that could be a decimal comma, naming the line;
@@ -267,10 +238,11 @@ def read_ban(path, *, mirror_y=False, mirror_z=False, decimal=None):
     Returns
     -------
     ProfileData
-        Points in mm: ``y`` from column ``X`` plus ``XOffset``, ``z`` from
-        column ``Y`` plus ``YOffset``; ``flags`` marks lines that began with
-        ``"``; ``header`` holds every ``Key=Value`` (none for the older
-        dialect).
+        Points in mm, CONTACT's frame: ``y`` from column ``X`` plus
+        ``XOffset``, ``z`` from column ``Y`` plus ``YOffset``, then mirrored
+        as asked or decided; ``flags`` marks lines that began with ``"``;
+        ``header`` holds every ``Key=Value`` (none for the older dialect);
+        ``notes`` what was repaired or decided.
 
     Raises
     ------
@@ -278,20 +250,27 @@ def read_ban(path, *, mirror_y=False, mirror_z=False, decimal=None):
         Missing file, a header key after the data, a data line with too few
         values for ``ColumnDef`` or more than it names, a decimal comma
         without ``decimal=","``, ``XYPoints`` more than one off the number
-        of points read or not a whole number, no points; a rail (``.ban``)
-        whose z points up without ``mirror_z=True``, or that ``mirror_z=True``
-        turns upside down.
+        of points read or not a whole number, no points; ``mirror_z`` None
+        and a profile whose orientation CONTACT's rule cannot decide; a bad
+        ``mirror_y``, ``mirror_z``, ``kind``, ``smooth`` or ``warn``.
+    ProfileError
+        With ``smooth``: a profile that cannot be repaired
+        (:func:`switchsurf.cleaning.clean_profile`).
 
     Warns
     -----
     SwitchSurfWarning
-        ``XYPoints`` one off the number of points read (they are kept); an
-        older-dialect file without ``ColumnDef`` whose point lines hold more
-        than X and Y (the rest is ignored); each naming the file and line.
+        Once, naming the file: ``XYPoints`` one off the number of points
+        read (they are kept), naming its line; an older-dialect file without
+        ``ColumnDef`` whose point lines hold more than X and Y (the rest is
+        ignored); z mirrored by CONTACT's rule; with ``smooth``, the repairs.
     """
     path = as_path(path)
-    mirror_y = flag(mirror_y, "mirror_y", error=DataFormatError, file=path)
-    mirror_z = flag(mirror_z, "mirror_z", error=DataFormatError, file=path)
+    mirror_y = check_mirror(mirror_y, "mirror_y", file=path)
+    mirror_z = check_mirror(mirror_z, "mirror_z", file=path)
+    kind = _kind(path, check_kind(kind, file=path))
+    smooth = check_smooth(smooth, file=path)
+    warn = flag(warn, "warn", error=DataFormatError, file=path)
     decimal = check_decimal(decimal, file=path)
     content = _read_content(read_lines(path, "MiniProf profile file"), path, decimal)
     repairs = [r for r in [_check_point_count(content, path, decimal)] if r]
@@ -299,21 +278,12 @@ def read_ban(path, *, mirror_y=False, mirror_z=False, decimal=None):
         repairs.append(f"from line {content.extra[0]}: {len(content.extra)} point line(s) hold more than two "
                        "numbers and no ColumnDef names them (the older MiniProf dialect); read X and Y from "
                        "the first two, ignored the rest")
-    if repairs:
-        warnings.warn(f"{path}: " + "; ".join(repairs), SwitchSurfWarning, stacklevel=2)
     p = np.array(content.points, dtype=float)
-    y = p[:, 0] + _offset(content, "XOffset", path, decimal)
-    z = p[:, 1] + _offset(content, "YOffset", path, decimal)
-    if mirror_y:
-        y = -y
-    if mirror_z:
-        z = -z
-    if os.path.splitext(path)[1].lower() == ".ban" and z_points_up(z):
-        if mirror_z:
-            raise DataFormatError("mirror_z=True turns this rail upside down: its z already points downwards, "
-                                  "as CONTACT's frame wants", file=path, fix="drop mirror_z=True")
-        raise DataFormatError("z points up in this rail file (its sides lie above its middle), while switchsurf "
-                              "reads rails in CONTACT's frame, z downwards; read as written, the rail would be "
-                              "upside down", file=path, fix="pass mirror_z=True to read_ban to read it right side up")
-    return ProfileData(y=y, z=z, lines=np.array(content.lines), path=path, header=content.header,
-                       flags=np.array(content.flags, dtype=bool), header_lines=content.header_lines)
+    prof = ProfileData(y=p[:, 0] + _offset(content, "XOffset", path, decimal),
+                       z=p[:, 1] + _offset(content, "YOffset", path, decimal), lines=np.array(content.lines),
+                       path=path, header=content.header, flags=np.array(content.flags, dtype=bool),
+                       header_lines=content.header_lines, notes=tuple(repairs))
+    prof = smoothed(orient(prof, kind, mirror_y, mirror_z), smooth, kind)
+    if warn:
+        warn_notes(prof)
+    return prof

@@ -8,22 +8,22 @@ explicit ``scale`` (mm per file unit) overrides the guess. A file of more
 than two columns is read only when ``columns=`` says which two are y and z;
 a file with decimal commas (``12,5  3,25``) only with ``decimal=","`` (the
 numbers are parsed by ``parse_numbers`` in ``switchsurf.io._text``, the one rule
-of every reader).
+of every reader). z is turned downwards by CONTACT's rule for the profile's
+kind (a plain-text file does not say which: a rail unless ``kind="wheel"``),
+as CONTACT reads plain text (:mod:`switchsurf.io.orientation`).
 """
 
 from __future__ import annotations
 
-import os
-import warnings
-
 import numpy as np
 
 from ..validate import flag, positive, whole_numbers
-from ..errors import DataFormatError, SwitchSurfWarning
+from ..errors import DataFormatError
 from ..files import as_path
 from ._text import ProfileData, check_decimal, parse_numbers, read_lines
+from .orientation import check_kind, check_mirror, check_smooth, orient, smoothed, warn_notes
 
-__all__ = ["read_txt"]
+__all__ = ["read_txt", "METRES_GUESS"]
 
 
 def check_columns(columns, *, file=None, error=DataFormatError):
@@ -50,8 +50,14 @@ def check_scale(scale, name="scale", *, file=None, error=DataFormatError):
                              fix=f"give {name} in mm per file unit: 1000 for a file in metres, 1 for mm")
 
 
-def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None):
-    """Read a two-column ``y z`` profile without unit.
+#: The note of a plain-text profile read as metres because every coordinate lies within ±1.
+METRES_GUESS = ("no unit in a plain-text profile and every coordinate within ±1: read as metres (pass scale= "
+                "to override)")
+
+
+def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None, mirror_y=None, mirror_z=None, kind=None,
+             smooth=None):
+    """Read a two-column ``y z`` profile without unit, into CONTACT's frame (mm, z down).
 
     Parameters
     ----------
@@ -62,7 +68,9 @@ def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None):
         mm per file unit (1000 for metres, 1 for mm). When omitted: metres if
         every coordinate lies within ±1, else mm.
     warn : bool
-        Warn when the unit was guessed to be metres.
+        Warn, once, what was guessed or repaired: the unit guessed to be
+        metres, z mirrored by CONTACT's rule, with ``smooth`` the repairs.
+        False leaves it in ``notes`` for the caller.
     decimal : {None, ".", ","}
         None: decimal points; a comma that could be a decimal comma
         (``12,5``) is refused, naming the line. ``","``: the file writes
@@ -71,11 +79,26 @@ def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None):
     columns : (int, int), optional
         The columns (counted from 0) holding y and z, for a file of more than
         two columns; without it, a line of more than two numbers is refused.
+    mirror_y : bool or None
+        True: change the sign of y (a file whose y runs towards the gauge
+        side); None or False: as written. Never guessed.
+    mirror_z : bool or None
+        None (default): CONTACT's rule decides (a rail's crown up, a wheel's
+        flange down; :mod:`switchsurf.io.orientation`), an automatic mirror
+        warned, a profile it cannot decide refused. True: change the sign of
+        z; False: as written.
+    kind : {None, "rail", "wheel"}
+        Which rule decides z; a plain-text file does not say, and None reads
+        it as a rail.
+    smooth : float or None
+        CONTACT's λ: the profile, repaired and oriented, is smoothed by
+        :func:`switchsurf.smoothing.smooth_profile` (mm). None: not smoothed.
 
     Returns
     -------
     ProfileData
-        Points in mm, as in the file (CONTACT frame), ``scale`` applied.
+        Points in mm, CONTACT frame, ``scale`` applied, mirrored as asked or
+        decided; ``notes`` what was guessed or repaired.
 
     Raises
     ------
@@ -83,14 +106,23 @@ def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None):
         Missing file; a line that is not numbers; a line of more than two
         numbers without ``columns``, or too few for ``columns``; a decimal
         comma without ``decimal=","``; NaN or infinity; fewer than two
-        points; a ``scale`` that is not a positive number; a bad ``decimal``,
-        ``columns`` or ``warn``.
+        points; a ``scale`` that is not a positive number; ``mirror_z`` None
+        and a profile whose orientation CONTACT's rule cannot decide; a bad
+        ``decimal``, ``columns``, ``warn``, ``mirror_y``, ``mirror_z``,
+        ``kind`` or ``smooth``.
+    ProfileError
+        With ``smooth``: a profile that cannot be repaired
+        (:func:`switchsurf.cleaning.clean_profile`).
     """
     path = as_path(path)
     scale = check_scale(scale, file=path)
     decimal = check_decimal(decimal, file=path)
     columns = check_columns(columns, file=path)
     warn = flag(warn, "warn", error=DataFormatError, file=path)
+    mirror_y = check_mirror(mirror_y, "mirror_y", file=path)
+    mirror_z = check_mirror(mirror_z, "mirror_z", file=path)
+    kind = check_kind(kind, file=path) or "rail"
+    smooth = check_smooth(smooth, file=path)
     lines = read_lines(path, "profile file")
     pts, lns = [], []
     iy, iz = columns or (0, 1)
@@ -121,14 +153,13 @@ def read_txt(path, *, scale=None, warn=True, decimal=None, columns=None):
         raise DataFormatError(f"{len(pts)} point(s); a profile needs at least two", file=path,
                               fix="give one point 'y z' per line")
     p = np.array(pts, dtype=float)
+    notes = ()
     if scale is None:
-        if np.max(np.abs(p)) <= 1.0:
-            scale = 1000.0
-            if warn:
-                warnings.warn(f"{path}: no unit in a plain-text profile and every coordinate within ±1: "
-                              "read as metres (pass scale= to override)", SwitchSurfWarning,
-                              stacklevel=2)
-        else:
-            scale = 1.0
-    return ProfileData(y=p[:, 0] * scale, z=p[:, 1] * scale, lines=np.array(lns), path=path,
-                       scale=float(scale))
+        scale = 1000.0 if np.max(np.abs(p)) <= 1.0 else 1.0
+        notes = (METRES_GUESS,) if scale == 1000.0 else ()
+    prof = ProfileData(y=p[:, 0] * scale, z=p[:, 1] * scale, lines=np.array(lns), path=path,
+                       scale=float(scale), notes=notes)
+    prof = smoothed(orient(prof, kind, mirror_y, mirror_z), smooth, kind)
+    if warn:
+        warn_notes(prof)
+    return prof

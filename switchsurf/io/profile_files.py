@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
 
 from ..validate import flag
 from ..errors import DataFormatError
 from ..files import as_path
-from ._text import ProfileData, check_decimal
+from ._text import check_decimal
 from .miniprof import read_ban
+from .orientation import check_kind, check_mirror, check_smooth, smoothed, warn_notes
 from .plain import check_columns, check_scale, read_txt
 from .simpack import read_prr
 
@@ -43,8 +45,9 @@ def profile_kind(prof):
     return None, None
 
 
-def read_profile(path, *, scale=None, mirror_y=False, warn=True, decimal=None, columns=None):
-    """Read one profile, choosing the reader by extension.
+def read_profile(path, *, scale=None, mirror_y=None, mirror_z=None, kind=None, smooth=None, warn=True,
+                 decimal=None, columns=None):
+    """Read one profile, choosing the reader by extension, into CONTACT's frame (mm, z down).
 
     ``.prr``/``.prw`` → :func:`read_prr`, ``.ban``/``.whl`` → :func:`read_ban`,
     anything else → :func:`read_txt`. ``scale`` (mm per file unit) applies to
@@ -52,7 +55,9 @@ def read_profile(path, *, scale=None, mirror_y=False, warn=True, decimal=None, c
     ``decimal`` (None, ``"."`` or ``","``) is passed to every reader;
     ``columns`` (the columns of y and z, from 0) only to plain text — SIMPACK
     files have their point block and MiniProf files their ``ColumnDef``, so
-    ``columns`` for them is refused.
+    ``columns`` for them is refused. Orientation is each format's
+    (:mod:`switchsurf.io.orientation`): MiniProf and plain text by CONTACT's
+    rule, SIMPACK as written.
 
     Parameters
     ----------
@@ -62,10 +67,23 @@ def read_profile(path, *, scale=None, mirror_y=False, warn=True, decimal=None, c
         mm per file length unit (> 0): for plain text 1000 for metres, 1 for
         mm, guessed when omitted (see :func:`read_txt`); for SIMPACK and
         MiniProf, a factor on the mm they give.
-    mirror_y : bool
-        Negate y, in addition to what a SIMPACK file's ``mirror.y`` asks.
+    mirror_y : bool or None
+        True: negate y, in addition to what a SIMPACK file's ``mirror.y``
+        asks; None or False: as written. Never guessed.
+    mirror_z : bool or None
+        None: each format's default — CONTACT's rule for MiniProf and plain
+        text (a rail's crown up, a wheel's flange down; refused where it
+        cannot decide), the file as written for SIMPACK. True: negate z (in
+        addition to a SIMPACK ``mirror.z``); False: as written.
+    kind : {None, "rail", "wheel"}
+        Which rule decides z for MiniProf and plain text: None takes the
+        extension (``.whl`` a wheel, else a rail).
+    smooth : float or None
+        CONTACT's λ: the profile, repaired, oriented and scaled, is smoothed
+        by :func:`switchsurf.smoothing.smooth_profile` (mm). None: not smoothed.
     warn : bool
-        Warn when a plain-text file's unit was guessed to be metres.
+        Warn, once, what the reader guessed or repaired; False leaves it in
+        ``notes`` for the caller.
     decimal : {None, ".", ","}
         The files' decimal mark, as for :func:`read_txt`.
     columns : (int, int), optional
@@ -75,35 +93,47 @@ def read_profile(path, *, scale=None, mirror_y=False, warn=True, decimal=None, c
     -------
     ProfileData
         Points in mm in the CONTACT frame (y to the right, z downwards), as
-        the file means them, ``scale`` applied.
+        the file means them, ``scale`` applied; ``notes`` what was guessed or
+        repaired.
 
     Raises
     ------
     DataFormatError
-        A bad ``scale``, ``decimal``, ``columns`` or ``mirror_y``;
-        ``columns`` for a SIMPACK or MiniProf file; anything the chosen
-        reader refuses (naming the file and line).
+        A bad ``scale``, ``decimal``, ``columns``, ``mirror_y``, ``mirror_z``,
+        ``kind``, ``smooth`` or ``warn``; ``columns`` for a SIMPACK or
+        MiniProf file; anything the chosen reader refuses (naming the file
+        and line), an orientation CONTACT's rule cannot decide among them.
+    ProfileError
+        With ``smooth``: a profile that cannot be repaired.
     """
     path = as_path(path)
     scale = check_scale(scale, file=path)
     decimal = check_decimal(decimal, file=path)
     columns = check_columns(columns, file=path)
-    mirror_y = flag(mirror_y, "mirror_y", error=DataFormatError, file=path)
+    mirror_y = check_mirror(mirror_y, "mirror_y", file=path)
+    mirror_z = check_mirror(mirror_z, "mirror_z", file=path)
+    kind = check_kind(kind, file=path)
+    smooth = check_smooth(smooth, file=path)
+    warn = flag(warn, "warn", error=DataFormatError, file=path)
     ext = os.path.splitext(path)[1].lower()
     reader = FORMAT_READERS.get(ext)
-    if reader is not None:
-        if columns is not None:
-            raise DataFormatError(f"columns = {columns} is for plain-text profiles; a {ext} file names its own "
-                                  "columns" + (" (ColumnDef)" if reader is read_ban else " (its point block)"),
-                                  file=path, fix="leave columns out for this file")
-        prof = reader(path, mirror_y=mirror_y, decimal=decimal)
+    if reader is None:
+        prof = read_txt(path, scale=scale, warn=False, decimal=decimal, columns=columns, mirror_y=mirror_y,
+                        mirror_z=mirror_z, kind=kind)
+        kind = kind or "rail"
+    elif columns is not None:
+        raise DataFormatError(f"columns = {columns} is for plain-text profiles; a {ext} file names its own "
+                              "columns" + (" (ColumnDef)" if reader is read_ban else " (its point block)"),
+                              file=path, fix="leave columns out for this file")
+    elif reader is read_ban:
+        prof = read_ban(path, mirror_y=mirror_y, mirror_z=mirror_z, kind=kind, warn=False, decimal=decimal)
+        kind = kind or ("wheel" if ext == ".whl" else "rail")
     else:
-        prof = read_txt(path, scale=scale, warn=warn, decimal=decimal, columns=columns)
-        if mirror_y:
-            prof = ProfileData(y=-prof.y, z=prof.z, lines=prof.lines, path=prof.path, scale=prof.scale)
-        return prof
-    if scale is not None:
-        prof = ProfileData(y=prof.y * scale, z=prof.z * scale, lines=prof.lines, path=prof.path,
-                           header=prof.header, weights=prof.weights, scale=prof.scale * scale,
-                           flags=prof.flags, header_lines=prof.header_lines)
+        prof = read_prr(path, mirror_y=mirror_y, mirror_z=mirror_z, warn=False, decimal=decimal)
+        kind = kind or profile_kind(prof)[0] or ("wheel" if ext == ".prw" else "rail")
+    if reader is not None and scale is not None:
+        prof = dataclasses.replace(prof, y=prof.y * scale, z=prof.z * scale, scale=prof.scale * scale)
+    prof = smoothed(prof, smooth, kind)
+    if warn:
+        warn_notes(prof)
     return prof

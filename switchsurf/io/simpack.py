@@ -15,7 +15,8 @@ SIMPACK's order: ``shift.y``/``shift.z`` (added, file units),
 per metre: mm = 1000 · value / units.len.f), and ``inversion`` (1 reverses the
 point order). ``point.dist.min`` is recorded but not applied: close points are
 handled, and reported, by the slice cleaning in :func:`switchsurf.io.slcs.read_slices`.
-SIMPACK's z points into the rail (downwards), as CONTACT's does.
+SIMPACK's z points into the rail (downwards), as CONTACT's does: the file is
+taken as written, its orientation never guessed (as CONTACT reads it).
 Numbers are parsed by ``parse_numbers`` in ``switchsurf.io._text``: decimal
 commas are read only with ``decimal=","``.
 """
@@ -32,6 +33,7 @@ from ..validate import flag
 from ..errors import DataFormatError
 from ..files import as_path, atomic_write
 from ._text import ProfileData, check_decimal, format_float, parse_numbers, read_lines
+from .orientation import check_mirror, check_smooth, smoothed, warn_notes
 
 __all__ = ["read_prr", "write_prr"]
 
@@ -193,16 +195,26 @@ def _apply_keys(content, path, mirror_y, mirror_z):
     return _Points(y, z, w, lns, scale)
 
 
-def read_prr(path, *, mirror_y=False, mirror_z=False, decimal=None):
-    """Read a SIMPACK ``.prr`` (rail) or ``.prw`` (wheel) profile.
+def read_prr(path, *, mirror_y=None, mirror_z=None, smooth=None, warn=True, decimal=None):
+    """Read a SIMPACK ``.prr`` (rail) or ``.prw`` (wheel) profile, taken as written (CONTACT's frame, mm, z down).
 
     Parameters
     ----------
     path : str or os.PathLike
         The file.
-    mirror_y, mirror_z : bool
-        Mirror in addition to what the file asks (a request and a file
-        ``mirror.y = 1`` cancel, as in SIMPACK).
+    mirror_y, mirror_z : bool or None
+        True: mirror in addition to what the file asks (a request and a file
+        ``mirror.y = 1`` cancel, as in SIMPACK). None (default) or False:
+        as the file says. Nothing is guessed: SIMPACK's z points into the
+        rail already, and a concave profile (a groove rail) must not be
+        turned over by a rule made for rail heads
+        (:mod:`switchsurf.io.orientation`).
+    smooth : float or None
+        CONTACT's λ: the profile, repaired, is smoothed by
+        :func:`switchsurf.smoothing.smooth_profile` (mm). None: not smoothed.
+    warn : bool
+        Warn, once, the repairs made for ``smooth``; False leaves them in
+        ``notes`` for the caller.
     decimal : {None, ".", ","}
         How commas are read (see ``parse_numbers`` in ``switchsurf.io._text``):
         None refuses a comma that could be a decimal comma, naming the line;
@@ -223,11 +235,17 @@ def read_prr(path, *, mirror_y=False, mirror_z=False, decimal=None):
         Missing file, bad nesting of blocks, a point line that is not two or
         three numbers, a decimal comma without ``decimal=","``, no points, a
         non-positive ``units.len.f``, or ``type`` not matching the extension
-        (naming the line of ``type``).
+        (naming the line of ``type``); a bad ``mirror_y``, ``mirror_z``,
+        ``smooth`` or ``warn``.
+    ProfileError
+        With ``smooth``: a profile that cannot be repaired
+        (:func:`switchsurf.cleaning.clean_profile`).
     """
     path = as_path(path)
-    mirror_y = flag(mirror_y, "mirror_y", error=DataFormatError, file=path)
-    mirror_z = flag(mirror_z, "mirror_z", error=DataFormatError, file=path)
+    mirror_y = bool(check_mirror(mirror_y, "mirror_y", file=path))
+    mirror_z = bool(check_mirror(mirror_z, "mirror_z", file=path))
+    smooth = check_smooth(smooth, file=path)
+    warn = flag(warn, "warn", error=DataFormatError, file=path)
     decimal = check_decimal(decimal, file=path)
     content = _read_blocks(read_lines(path, "SIMPACK profile file"), path, decimal)
     _check_points_and_type(content, path)
@@ -235,8 +253,13 @@ def read_prr(path, *, mirror_y=False, mirror_z=False, decimal=None):
     if pts.y.size == 0:
         raise DataFormatError("no points left inside bound.y.min ... bound.y.max", file=path)
     weights = None if np.all(np.isnan(pts.weights)) else pts.weights
-    return ProfileData(y=pts.y, z=pts.z, lines=pts.lines, path=path, header=content.header, weights=weights,
+    prof = ProfileData(y=pts.y, z=pts.z, lines=pts.lines, path=path, header=content.header, weights=weights,
                        scale=pts.scale, header_lines=content.header_lines)
+    wheel = content.header.get("header.type") == 1.0 or os.path.splitext(path)[1].lower() == ".prw"
+    prof = smoothed(prof, smooth, "wheel" if wheel else "rail")
+    if warn:
+        warn_notes(prof)
+    return prof
 
 
 def write_prr(path, y, z, *, comment="", wheel=None, units_len_f=1000.0, weights=None):

@@ -46,7 +46,8 @@ from ..surfaces.parts import PartsSurface, SliceSet
 from ..surfaces.readers import register_reader
 from ._text import COMMENT_MARKS, check_decimal, format_float, parse_numbers, read_lines, to_float
 from ..cleaning import clean_profile
-from .plain import check_scale
+from .orientation import check_mirror, check_smooth, smooth_points
+from .plain import METRES_GUESS, check_scale
 from .profile_files import FORMAT_READERS, profile_kind, read_profile
 from .simpack import write_prr
 
@@ -421,15 +422,17 @@ def write_slcs(path, slices, *, comment="slices written by switchsurf"):
         fh.write("\n".join(out))
 
 
-def _read_slice_profile(sf, k, profile_scale, decimal):
-    """The profile file of slice ``k``, read as a rail profile; its errors name the slices file's line too."""
+def _read_slice_profile(sf, k, profile_scale, decimal, mirror):
+    """The profile file of slice ``k``, read as a rail profile (``mirror``: mirror_y, mirror_z); its errors name
+    the slices file's line too."""
     path, ppath = sf.path, sf.profile_path(k)
     if not os.path.isfile(ppath):
         raise DataFormatError(f"profile file {sf.files[k]!r} of slice {k} not found (looked for {ppath})",
                               file=path, line=sf.slice_lines[k], section=k, S=sf.u[k] / 1000,
                               fix="check the name, and that it is relative to the slices file's folder")
     try:
-        prof = read_profile(ppath, scale=profile_scale, warn=False, decimal=decimal)
+        prof = read_profile(ppath, scale=profile_scale, warn=False, decimal=decimal, kind="rail",
+                            mirror_y=mirror[0], mirror_z=mirror[1])
     except DataFormatError as exc:
         fix = exc.fix
         if fix and "columns=" in fix:   # read_slices reads two columns: it has no columns=
@@ -456,7 +459,7 @@ def _metres_guessed(guessed):
 
 
 def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, False), progress=None,
-                decimal=None):
+                decimal=None, mirror_y=None, mirror_z=None, smooth=None):
     """Read a CONTACT slices file and its profiles into a :class:`SliceSet`.
 
     Parameters
@@ -483,6 +486,20 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
         ``parse_numbers`` in ``switchsurf.io._text``): None refuses a comma that
         could be a decimal comma, naming the file and line; ``","`` reads
         decimal commas.
+    mirror_y : bool or None
+        True: every slice profile's y is negated as read, before ``side``
+        (a file whose y runs towards the gauge side, CONTACT's ``MIRRORY =
+        1``); None or False: as written. Not for a left rail whose files
+        are in CONTACT's frame: that is ``side="left"``.
+    mirror_z : bool or None
+        None (default): each profile's own format decides — CONTACT's rule
+        for MiniProf and plain-text profiles (a rail's crown up; refused
+        where it cannot decide), SIMPACK profiles as written. True: negate
+        every profile's z; False: every one as written.
+    smooth : float or None
+        CONTACT's λ: every slice profile, repaired and oriented, is smoothed
+        by :func:`switchsurf.smoothing.smooth_profile` (in mm, CONTACT's
+        frame). None: not smoothed.
 
     Returns
     -------
@@ -494,8 +511,10 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
     DataFormatError
         Anything :func:`read_slcs` refuses; a missing or
         unreadable profile file, or a wheel profile (a SIMPACK ``type = 1``),
-        naming the slices file, line and slice; a ``profile_scale`` that is
-        not a positive number.
+        naming the slices file, line and slice; a profile whose orientation
+        CONTACT's rule cannot decide (``mirror_z`` None), naming it; a
+        ``profile_scale`` or ``smooth`` that is not a positive number, a bad
+        ``mirror_y`` or ``mirror_z``.
     ProfileError
         A profile or feature record that fails the checks of
         :func:`~switchsurf.io.clean.clean_profile` or :meth:`SliceSet.from_arrays`.
@@ -503,24 +522,30 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
     Warns
     -----
     SwitchSurfWarning
-        Once, listing every repair and every unit guess.
+        Once, listing every repair, every unit guess and every profile whose
+        z was mirrored by CONTACT's rule.
     """
     path = as_path(path)
     choice(side, "side", ("right", "left"), error=ProfileError, file=path)
     profile_scale = check_scale(profile_scale, "profile_scale", file=path)
     decimal = check_decimal(decimal, file=path)
+    mirror = (check_mirror(mirror_y, "mirror_y", file=path), check_mirror(mirror_z, "mirror_z", file=path))
+    smooth = check_smooth(smooth, file=path)
     sf = read_slcs(path, decimal=decimal)
     report = as_progress(progress)
     profiles, files, repairs, guessed = [], [], [], []
     report(0, sf.n_slices, "reading slices")
     for k in range(sf.n_slices):
         ppath = sf.profile_path(k)
-        prof = _read_slice_profile(sf, k, profile_scale, decimal)
+        prof = _read_slice_profile(sf, k, profile_scale, decimal, mirror)
         ext = os.path.splitext(ppath)[1].lower()
         if profile_scale is None and ext not in FORMAT_READERS and prof.scale == 1000.0:
             guessed.append(sf.files[k])
         yc, zc, _, rep = clean_profile(prof.y, prof.z, prof.lines, path=ppath, section=k)
-        repairs += [f"slice {k} ({sf.files[k]}): {r}" for r in rep]
+        if smooth is not None:
+            yc, zc = smooth_points(yc, zc, smooth, path=ppath)
+        notes = [n for n in prof.notes if n != METRES_GUESS]
+        repairs += [f"slice {k} ({sf.files[k]}): {r}" for r in notes + list(rep)]
         sy = -1.0 if side == "right" else 1.0
         profiles.append(np.stack([sy * yc / 1000.0, -zc / 1000.0], axis=1))
         files.append(ppath)
@@ -598,8 +623,8 @@ def surface_from_slices(path_or_set, curve=None, side="right", longitudinal=None
         exactly, whatever the spacing.
     **options
         ``ds``, ``approximate``, ``ends``, ``ratio_limit``, ``profile_scale``,
-        ``progress`` and ``decimal`` (for a file) — see :class:`PartsSurface`
-        and :func:`read_slices`.
+        ``progress``, ``decimal``, ``mirror_y``, ``mirror_z`` and ``smooth``
+        (for a file) — see :class:`PartsSurface` and :func:`read_slices`.
 
     Returns
     -------
@@ -615,14 +640,12 @@ def surface_from_slices(path_or_set, curve=None, side="right", longitudinal=None
     DataFormatError, ProfileError
         As :func:`read_slices`, for a file.
     """
-    profile_scale = options.pop("profile_scale", None)
-    progress = options.pop("progress", None)
-    decimal = options.pop("decimal", None)
+    reading = {k: options.pop(k) for k in ("profile_scale", "progress", "decimal", "mirror_y", "mirror_z", "smooth")
+               if k in options}
     if isinstance(path_or_set, SliceSet):
         sl = path_or_set
     elif isinstance(path_or_set, (str, os.PathLike)):
-        sl = read_slices(path_or_set, side=side, profile_scale=profile_scale, progress=progress,
-                         decimal=decimal)
+        sl = read_slices(path_or_set, side=side, **reading)
     else:
         raise SurfaceError(f"expected a slices file path or a SliceSet, got {type(path_or_set).__name__}")
     return PartsSurface(sl, curve, longitudinal=longitudinal, **options)
