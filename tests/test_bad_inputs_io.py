@@ -35,6 +35,8 @@ def ban(points, header="XYPoints={n}\nXOffset=0.0\nYOffset=0.0\nColumnDef=X,Y\n"
 
 
 BAN_POINTS = ["-30.0 10.0", "-10.0 2.0", "0.0 0.0", "10.0 2.0", "30.0 10.0"]
+#: A profile whose z rises from one end to the other: no head for CONTACT's rule to orient.
+MONOTONE = ["-30.0 0.0", "-10.0 2.0", "0.0 4.0", "10.0 6.0", "30.0 8.0"]
 
 
 def prr(points=None, spline="  units.len.f = 1000.\n", type_=0):
@@ -297,6 +299,44 @@ CASES = [
     C("slices-three-column-profile", "read_slices",
       {"s.slcs": slcs(), "p0.txt": "\n".join(f"{r} 0" for r in ARC.splitlines()), "p1.txt": ARC, "p2.txt": ARC},
       words=("p0.txt", "3 numbers", "two columns"), line=1),
+    # --- orientation (CONTACT's rule cannot decide: refused, never guessed) and the readers' options
+    C("ban-orientation-ends-disagree", "read_ban", ban(MONOTONE),
+      words=("b.ban", "cannot tell which way z points in this rail profile", "ends disagree", "mirror_z=False",
+             "mirror_z=True")),
+    C("ban-orientation-flat-ends", "read_ban", ban(["-30.0 0.0", "-10.0 0.0", "0.0 -5.0", "10.0 0.0", "30.0 0.0"]),
+      words=("b.ban", "cannot tell", "near either end", "mirror_z=")),
+    C("txt-orientation-ends-disagree", "read_txt", "\n".join(MONOTONE) + "\n",
+      words=("p.txt", "cannot tell which way z points", "mirror_z=")),
+    C("profile-orientation-ends-disagree", "read_contact_profile", "\n".join(MONOTONE) + "\n",
+      words=("p.txt", "cannot tell which way z points", "mirror_z=")),
+    C("wheel-orientation-hollow", "read_wheel", {"w.whl": ban(["0.0 0.0", "10.0 5.0", "20.0 -3.0", "30.0 4.0",
+                                                               "40.0 1.0"])},
+      words=("w.whl", "wheel profile", "hollow worn wheel", "mirror_z=")),
+    C("slices-orientation-ends-disagree", "read_slices",
+      {"s.slcs": slcs(), "p0.txt": ARC, "p1.txt": "\n".join(MONOTONE), "p2.txt": ARC},
+      words=("p1.txt", "slice 1", "cannot tell which way z points", "mirror_z=")),
+    C("ban-mirror-z-str", "read_ban", ban(BAN_POINTS), {"mirror_z": "yes"}, words=("mirror_z must be True or False",)),
+    C("ban-mirror-z-int", "read_ban", ban(BAN_POINTS), {"mirror_z": 1}, words=("mirror_z must be True or False",)),
+    C("ban-kind-bad", "read_ban", ban(BAN_POINTS), {"kind": "bogie"}, words=("kind", "'bogie'")),
+    C("ban-smooth-negative", "read_ban", ban(BAN_POINTS), {"smooth": -1},
+      words=("smooth = -1.0 must be positive", "smooth=None")),
+    C("ban-smooth-zero", "read_ban", ban(BAN_POINTS), {"smooth": 0}, words=("smooth = 0.0 must be positive",)),
+    C("ban-smooth-str", "read_ban", ban(BAN_POINTS), {"smooth": "10"}, words=("smooth", "str")),
+    C("ban-smooth-nan", "read_ban", ban(BAN_POINTS), {"smooth": float("nan")}, words=("smooth is not finite (NaN)",)),
+    C("prr-smooth-negative", "read_prr", prr(), {"smooth": -2.0}, words=("r.prr", "smooth", "positive")),
+    C("prr-mirror-z-none-str", "read_prr", prr(), {"mirror_z": "None"}, words=("mirror_z must be True or False",)),
+    C("txt-smooth-bool", "read_txt", PLAIN, {"smooth": True}, words=("smooth", "bool")),
+    C("txt-mirror-y-str", "read_txt", PLAIN, {"mirror_y": "left"}, words=("mirror_y must be True or False",)),
+    C("txt-kind-bad", "read_txt", PLAIN, {"kind": "Rail"}, words=("kind", "'Rail'")),
+    C("profile-smooth-inf", "read_contact_profile", PLAIN, {"smooth": float("inf")},
+      words=("smooth is not finite (infinite)",)),
+    C("wheel-smooth-negative", "read_wheel", "@MBench_S1002_v3.prw", {"smooth": -1}, words=("smooth", "positive")),
+    C("wheel-mirror-z-str", "read_wheel", "@MBench_S1002_v3.prw", {"mirror_z": "no"},
+      words=("mirror_z must be True or False",)),
+    C("slices-smooth-negative", "read_slices", {"s.slcs": slcs(), **{f"p{k}.txt": ARC for k in range(3)}},
+      {"smooth": -1}, words=("s.slcs", "smooth", "positive")),
+    C("slices-mirror-y-str", "read_slices", {"s.slcs": slcs(), **{f"p{k}.txt": ARC for k in range(3)}},
+      {"mirror_y": "yes"}, words=("mirror_y must be True or False",)),
     # --- native files
     C("track-comma-decimal", "read_track", track("center,0,0,0,0,0,0,0,0,5"),
       words=("t.csv", "comma decimal separator", "decimal points"), line=4),

@@ -511,3 +511,93 @@ def test_a_wheel_file_read_by_read_ban_as_a_rail_says_so(shared):
     with pytest.warns(SwitchSurfWarning, match="CONTACT's rule for rails"):
         as_rail = ss.read_ban(path, kind="rail")
     np.testing.assert_array_equal(as_rail.z, -as_wheel.z)
+
+
+# ------------------------------------------------------------------ smoothing: the readers call the kernel
+
+
+class _Recorder:
+    """Stands in for switchsurf.smoothing.smooth_profile: records each call, returns z shifted by 0.5 mm."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __call__(self, y, z, lam, *, path=None):
+        self.calls.append((np.array(y, dtype=float), np.array(z, dtype=float), lam, path))
+        return np.array(y, dtype=float), np.array(z, dtype=float) + 0.5
+
+
+@pytest.fixture
+def kernel(monkeypatch):
+    from switchsurf.io import orientation
+
+    rec = _Recorder()
+    monkeypatch.setattr(orientation, "smooth_profile", rec)
+    return rec
+
+
+def test_read_ban_smooths_after_the_repairs_and_the_orientation(shared, kernel):
+    path = shared / MEASURED / "avg_HR.BAN"
+    with pytest.warns(SwitchSurfWarning) as rec:
+        prof = ss.read_ban(path, smooth=10)
+    assert len(kernel.calls) == 1
+    y, z, lam, where = kernel.calls[0]
+    assert lam == 10.0 and where == str(path)
+    raw = _miniprof_points(path)
+    assert y.size == len(raw) - 1                      # after the repair: the zig-zag of lines 135-136 merged
+    _head_is_up(y, z)                                  # after the orientation: z down, in mm
+    assert z.max() == pytest.approx(25.42) and y.max() == pytest.approx(46.59)
+    np.testing.assert_array_equal(prof.z, z + 0.5)     # what the kernel gave is what is returned
+    msgs = _messages(rec)
+    assert len(msgs) == 1 and "z pointed up" in msgs[0] and "zig-zag" in msgs[0]
+
+
+def test_no_smoothing_unless_asked(shared, kernel):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SwitchSurfWarning)
+        ss.read_ban(shared / MEASURED / "avg_HR.BAN")
+        ss.read_prr(shared / MEASURED / "site_b_hr.prr", smooth=None)
+        ss.read_wheel(shared / MEASURED / "Car7216_0001r.whl")
+    assert kernel.calls == []
+
+
+def test_read_prr_and_read_txt_smooth_in_mm(shared, tmp_path, kernel):
+    path = shared / MEASURED / "site_b_hr.prr"
+    ss.read_prr(path, smooth=2.5)
+    y, z, lam, _ = kernel.calls[-1]
+    expected = _simpack_points(path)
+    assert lam == 2.5 and y.size == len(expected)
+    assert sorted(y) == sorted(e[1] for e in expected)          # as written, in mm
+    ry, rz = _rail_points()
+    q = _write(tmp_path / "metres.txt", ry / 1000.0, rz / 1000.0)
+    with pytest.warns(SwitchSurfWarning, match="read as metres"):
+        ss.read_txt(q, smooth=1.0)
+    np.testing.assert_allclose(kernel.calls[-1][0], ry, rtol=1e-15)   # the kernel works in mm
+    ss.read_contact_profile(_write(tmp_path / "half.ban", ry / 2, rz / 2), scale=2.0, smooth=1.0)
+    np.testing.assert_allclose(kernel.calls[-1][1], rz, rtol=1e-15)   # after scale=
+
+
+def test_read_slices_smooths_every_slice_in_contacts_frame(shared, tmp_path, kernel):
+    path = shared / MEASURED / "site_b_hr.prr"
+    s = _slices_file(tmp_path, path)
+    plain = ss.read_slices(s)
+    smooth = ss.read_slices(s, smooth=4.0)
+    assert [c[2] for c in kernel.calls] == [4.0, 4.0] and all(c[3] == str(path) for c in kernel.calls)
+    _head_is_up(kernel.calls[0][0], kernel.calls[0][1])
+    # the kernel's 0.5 mm (down, CONTACT's frame) is 0.5 mm lower in the track frame (z up, m)
+    np.testing.assert_allclose(smooth.profiles[0][:, 1], plain.profiles[0][:, 1] - 0.0005, rtol=0, atol=1e-15)
+    surface_kernel_calls = len(kernel.calls)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SwitchSurfWarning)     # two slices: PCHIP in S, said
+        ss.surface_from_slices(s, smooth=4.0)
+    assert len(kernel.calls) == surface_kernel_calls + 2
+
+
+def test_read_wheel_smooths_in_contacts_frame(shared, kernel):
+    path = shared / MEASURED / "Car7216_0001r.whl"
+    plain = ss.read_wheel(path)
+    smooth = ss.read_wheel(path, smooth=10)
+    (y, z, lam, where), = kernel.calls
+    assert lam == 10.0 and where == str(path)
+    assert z.max() == pytest.approx(27.8119)           # CONTACT's frame, mm: the flange tip the largest z
+    np.testing.assert_allclose(np.sort(smooth.z), np.sort(plain.z) - 0.0005, rtol=0, atol=1e-15)

@@ -114,6 +114,7 @@ def read_wheel_points(path, side="right", *, scale=None, decimal=None, columns=N
     """
     path = as_path(path)
     side = choice(side, "side", SIDES, error=ProfileError, file=path)
+    smooth = check_smooth(smooth, file=path)
     if not os.path.isfile(path):
         raise DataFormatError("wheel profile file not found" if not os.path.isdir(path)
                               else "wheel profile path is a folder, not a file", file=path,
@@ -126,6 +127,6 @@ def read_wheel_points(path, side="right", *, scale=None, decimal=None, columns=N
                               file=path, line=line,
                               fix="give a wheel profile (a SIMPACK .prw has type = 1); read rails with "
                                   "read_prr or read_slices")
-    prof = smoothed(prof, check_smooth(smooth, file=path), "wheel")
+    prof = smoothed(prof, smooth, "wheel")
     sy = -1.0 if side == "right" else 1.0
     return WheelPoints(y=sy * prof.y / 1000.0, z=-prof.z / 1000.0, lines=prof.lines, path=path, notes=prof.notes)
