@@ -167,8 +167,9 @@ def _build_slices(args):
     _mesh_options(args, args.slices, args.track)
     ds = positive(args.ds_mm, "--ds-mm", unit="mm", example="0.5")
     _profile_scale(args)
+    reading = _reading(args)
     start = time.perf_counter()
-    surface, where = _slices_surface(args, args.slices, args.longitudinal, ds=ds / 1000.0)
+    surface, where = _slices_surface(args, args.slices, args.longitudinal, ds=ds / 1000.0, **reading)
     mesh = surface_mesh(surface, n_t=args.n_t, n_S=args.n_S, progress=args.progress)
     _write(args, mesh)
     angle = surface.max_crease()[0]
@@ -179,6 +180,29 @@ def _build_slices(args):
           f"longitudinal {surface.longitudinal}, largest join crease {math.degrees(angle):.3g} deg{absent} "
           f"({time.perf_counter() - start:.2f} s)")
     return 0
+
+
+def _add_reading_options(parser, prefix, what):
+    """``--[PREFIX]mirror-y/--no-...``, ``--[PREFIX]mirror-z/--no-...`` and ``--[PREFIX]smooth LAM`` for ``what``."""
+    opt = f"--{prefix}"
+    parser.add_argument(f"{opt}mirror-y", action=argparse.BooleanOptionalAction, default=None,
+                        help=f"negate y of {what} as read, before --side (a file whose y runs towards the "
+                             "gauge side; CONTACT's MIRRORY = 1). Default: as written")
+    parser.add_argument(f"{opt}mirror-z", action=argparse.BooleanOptionalAction, default=None,
+                        help=f"negate z of {what} (--no-...: read z as written). Default: CONTACT's rule for "
+                             "MiniProf and plain text (a rail's crown up, a wheel's flange down), SIMPACK as written")
+    parser.add_argument(f"{opt}smooth", type=float, default=None, metavar="LAM",
+                        help=f"smooth {what} as CONTACT does (its SMOOTH, lambda > 0). Default: not smoothed")
+
+
+def _reading(args, prefix=""):
+    """The reader options ``mirror_y``, ``mirror_z``, ``smooth`` given with ``prefix`` (``smooth`` checked)."""
+    smooth = getattr(args, f"{prefix}smooth")
+    option = f"--{prefix.replace('_', '-')}smooth"
+    if smooth is not None:
+        smooth = positive(smooth, option, unit="", example="10 (CONTACT's SMOOTH)")
+    return {"mirror_y": getattr(args, f"{prefix}mirror_y"), "mirror_z": getattr(args, f"{prefix}mirror_z"),
+            "smooth": smooth}
 
 
 def _add_build_slices(sub):
@@ -201,6 +225,7 @@ def _add_build_slices(sub):
     b.add_argument("--ds-mm", type=float, default=0.5, help="resampling step along each part in mm (default 0.5)")
     b.add_argument("--profile-scale", type=float, default=None,
                    help="mm per unit of plain-text profiles (1000 for metres; default: guessed per file)")
+    _add_reading_options(b, "", "every slice profile")
     b.add_argument("--n-t", default="21", help="mesh points across each part, >= 2 (default 21)")
     b.add_argument("--n-S", default="301", help="mesh points along the track, >= 2 (default 301)")
     b.set_defaults(func=_build_slices)
@@ -268,8 +293,9 @@ def _end_profile(path, which, spline, **options):
     return found[0]
 
 
-def _contact_surface(args):
-    """(surface, description) of the contact command's SOURCE: a .slcs file, or a native track and profiles."""
+def _contact_surface(args, reading):
+    """(surface, description) of the contact command's SOURCE: a .slcs file (its profiles read with the options
+    ``reading``), or a native track and profiles."""
     from .splines import SPLINE_KINDS
     from .surfaces.parts import LONGITUDINAL_KINDS
 
@@ -292,7 +318,7 @@ def _contact_surface(args):
         if longitudinal not in kinds:
             raise SwitchSurfError(f"--longitudinal {longitudinal} is not a scheme of parts mode",
                                   fix="use one of " + ", ".join(kinds))
-        surface, where = _slices_surface(args, slices, longitudinal)
+        surface, where = _slices_surface(args, slices, longitudinal, **reading)
         return surface, f"{pathlib.Path(slices).name} ({surface.slices.n_slices} slices on {where})"
     if args.track:
         raise SwitchSurfError("--track places a slices file; with TRACK PROFILES the track is the first SOURCE",
@@ -322,9 +348,14 @@ def _contact(args):
         real_scalar(args.pivot_y, "--pivot-y", fix="give --pivot-y in metres, e.g. 0.75")
     positive(args.near, "--near", zero=True, unit="m", example="0.0005 (0.5 mm)")
     _profile_scale(args)
+    reading, wheel_reading = _reading(args), _reading(args, "wheel_")
+    if len(args.source) != 1 and any(v is not None for v in reading.values()):
+        raise SwitchSurfError("--mirror-y, --mirror-z and --smooth read the profiles of a slices file; native "
+                              "profile files are in switchsurf's frame already",
+                              fix="drop them, or give a .slcs file (for the wheel: --wheel-mirror-y, ...)")
     start = time.perf_counter()
-    wheel = read_wheel(args.wheel, nominal_radius=args.nominal_radius, side=args.side)
-    surface, where = _contact_surface(args)
+    wheel = read_wheel(args.wheel, nominal_radius=args.nominal_radius, side=args.side, **wheel_reading)
+    surface, where = _contact_surface(args, reading)
     S, y = (a.ravel() for a in np.meshgrid(S_values, y_values, indexing="ij"))
     scan = contact_scan(surface, wheel, S, y, roll=args.roll, yaw=args.yaw, pivot_y=args.pivot_y, near=args.near,
                         progress=args.progress)
@@ -403,6 +434,8 @@ def _add_contact(sub):
     c.add_argument("--track", default=None, help="native track file to place a slices file on (default: straight)")
     c.add_argument("--profile-scale", type=float, default=None,
                    help="mm per unit of plain-text slice profiles (1000 for metres; default: guessed per file)")
+    _add_reading_options(c, "", "the slice profiles")
+    _add_reading_options(c, "wheel-", "the wheel profile")
     c.set_defaults(func=_contact)
 
 

@@ -393,3 +393,118 @@ def test_an_error_ends_the_bar_line_first(tmp_path, capsys, monkeypatch):
     assert "] 21/21\n" in err and err.endswith("] 0/1\n" + err.split("\n")[-2] + "\n")
     last = err.split("\n")[-2]
     assert last.startswith("switchsurf: error: ") and "the wheel never meets the rail" in last
+
+
+# ------------------------------------------------------------------ the readers' options: orientation, smoothing
+
+def _rail_head(path, up=False):
+    """A MiniProf rail (CONTACT's frame, mm): a 300 mm crown arc between steep sides; written z up when ``up``."""
+    y = np.linspace(-35.0, 35.0, 71)
+    z = 300.0 - np.sqrt(300.0 ** 2 - y ** 2)
+    side = np.linspace(1.0, 20.0, 20)
+    y = np.concatenate([-35.0 - 0.2 * side[::-1], y, 35.0 + 0.2 * side])
+    z = np.concatenate([z[0] + side[::-1], z, z[-1] + side])
+    sign = -1.0 if up else 1.0
+    path.write_text("ColumnDef=X,Y\n\n" + "".join(f"{float(a)!r} {float(sign * b)!r}\n" for a, b in zip(y, z)))
+    return path
+
+
+def _two_slices(tmp_path, name, up):
+    _rail_head(tmp_path / f"{name}.ban", up)
+    s = tmp_path / f"{name}.slcs"
+    s.write_text(" 0.0 1.0\n 4\n 1 0 0\n 1\n" + "".join(f" {u:.1f} '{name}.ban'\n" for u in (0, 50, 100, 150)))
+    return s
+
+
+def _shown(argv):
+    """main(argv) with SwitchSurfWarnings shown as the command line shows them (pytest makes them errors)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", SwitchSurfWarning)
+        return main(argv)
+
+
+def _build(tmp_path, slcs, *options):
+    out = tmp_path / f"{slcs.stem}{len(options)}{'_'.join(o.strip('-') for o in options)}.csv"
+    assert _shown(["build-slices", str(slcs), "--out", str(out), "--n-t", "7", "--n-S", "3", *options]) == 0
+    return np.genfromtxt(out, delimiter=",", names=True)
+
+
+def test_build_slices_turns_a_z_up_rail_right_side_up_and_says_so(tmp_path, capsys):
+    down = _build(tmp_path, _two_slices(tmp_path, "down", up=False))
+    assert "warning" not in capsys.readouterr().err
+    up_slcs = _two_slices(tmp_path, "up", up=True)
+    up = _build(tmp_path, up_slcs)
+    err = capsys.readouterr().err.splitlines()
+    warned = [line for line in err if line.startswith("switchsurf: warning: ")]
+    assert len(warned) == 1 and str(up_slcs) in warned[0] and warned[0].count("z pointed up") == 4
+    for name in ("x", "y", "z"):
+        np.testing.assert_array_equal(up[name], down[name])
+    # in the track frame (z up) the crown is the top: the middle of the part lies above its edges
+    assert up["z"][up["t"] == 0.5].min() > up["z"][up["t"] == 0.0].max()
+    asked = _build(tmp_path, up_slcs, "--mirror-z")                 # explicit: the same, nothing decided
+    assert "warning" not in capsys.readouterr().err
+    np.testing.assert_array_equal(asked["z"], down["z"])
+    as_written = _build(tmp_path, up_slcs, "--no-mirror-z")         # explicit: upside down, as asked
+    np.testing.assert_allclose(as_written["z"], -down["z"], rtol=0, atol=1e-15)
+    flipped = _build(tmp_path, _two_slices(tmp_path, "down", up=False), "--mirror-y")
+    np.testing.assert_allclose(np.sort(flipped["y"]), np.sort(-down["y"]), rtol=0, atol=1e-15)
+
+
+def test_build_slices_smooth_calls_the_kernel_and_is_checked(tmp_path, capsys, monkeypatch):
+    from switchsurf.io import orientation
+
+    calls = []
+    monkeypatch.setattr(orientation, "smooth_profile", lambda y, z, lam, path=None: (calls.append(lam), (y, z))[1])
+    slcs = _two_slices(tmp_path, "down", up=False)
+    _build(tmp_path, slcs, "--smooth", "5")
+    assert calls == [5.0] * 4
+    for bad, words in (("0", "--smooth = 0.0 must be positive"), ("-1", "must be positive"),
+                       ("nan", "--smooth is not finite"), ("soft", "invalid float value: 'soft'")):
+        assert main(["build-slices", str(slcs), "--out", str(tmp_path / "s.csv"), "--smooth", bad]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("switchsurf: error: ") and words in err, err
+    assert calls == [5.0] * 4                                     # refused before any work
+
+
+def _wheel_whl(path, up=False):
+    """The S1002 wheel of the Manchester benchmark written as a MiniProf wheel (CONTACT's frame, mm)."""
+    p = ss.read_prr(WHEEL)
+    sign = -1.0 if up else 1.0
+    path.write_text("ColumnDef=X,Y\n\n" + "".join(f"{float(a)!r} {float(sign * b)!r}\n" for a, b in zip(p.y, p.z)))
+    return str(path)
+
+
+def test_contact_reads_a_z_up_wheel_flange_down(tmp_path, capsys, monkeypatch):
+    slcs = str(contact_dir() / "cross_nose.slcs")
+    run = ["contact", slcs, "--S", "0.0", "--y", "-0.002:0.002:3"]
+    ref, up = tmp_path / "ref.csv", tmp_path / "up.csv"
+    assert main([*run, "--wheel", WHEEL, "--out", str(ref)]) == 0
+    wheel_up = _wheel_whl(tmp_path / "up.whl", up=True)
+    capsys.readouterr()
+    assert _shown([*run, "--wheel", wheel_up, "--out", str(up)]) == 0
+    warned = [line for line in capsys.readouterr().err.splitlines() if "warning" in line]
+    assert len(warned) == 1 and "up.whl" in warned[0] and "CONTACT's rule for wheels" in warned[0]
+    a, b = read_csv(ref), read_csv(up)
+    for name in ("dz", "y", "z", "radius"):
+        np.testing.assert_allclose(b[name], a[name], rtol=0, atol=1e-12, err_msg=name)
+    assert main([*run, "--wheel", wheel_up, "--wheel-no-mirror-z", "--out", str(up)]) == 2
+    assert "unrecognized arguments" in capsys.readouterr().err
+    flipped = tmp_path / "flipped.csv"                          # explicit: read as written, upside down
+    assert main([*run, "--wheel", wheel_up, "--no-wheel-mirror-z", "--out", str(flipped)]) == 0
+    assert np.abs(read_csv(flipped)["dz"] - a["dz"]).min() > 1e-4       # another wheel: another first touch
+    from switchsurf.io import orientation
+
+    calls = []
+    monkeypatch.setattr(orientation, "smooth_profile", lambda y, z, lam, path=None: (calls.append(path), (y, z))[1])
+    assert _shown([*run, "--wheel", wheel_up, "--wheel-smooth", "10", "--out", str(up)]) == 0
+    assert calls == [wheel_up]                                    # the wheel only
+    assert main([*run, "--wheel", WHEEL, "--smooth", "10", "--out", str(up)]) == 0
+    assert len(calls) == 1 + len(ss.read_slcs(slcs).files)        # every slice profile
+
+
+def test_contact_refuses_slice_options_for_native_profiles(tmp_path, capsys):
+    out = ["--wheel", WHEEL, "--S", "5", "--out", str(tmp_path / "s.csv")]
+    for opt in (["--smooth", "10"], ["--mirror-z"], ["--no-mirror-y"]):
+        assert main(["contact", *DEMO, *opt, *out]) == 2
+        err = capsys.readouterr().err
+        assert "read the profiles of a slices file" in err and "--wheel-mirror-y" in err
