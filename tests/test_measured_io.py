@@ -301,6 +301,21 @@ def test_every_measured_file_loads_right_side_up_with_its_reader_and_defaults(sh
     assert any("z pointed up" in m for m in msgs) == mirrored
 
 
+@pytest.mark.parametrize("name", [n for n, kind in FILES if kind == "rail"])
+def test_every_measured_rail_loads_as_slices_right_side_up(shared, tmp_path, name):
+    """As slices (the track frame, z up, m): the crown is the top, its repairs and its mirror said once."""
+    path = shared / MEASURED / name
+    s = _slices_file(tmp_path, path)
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        sl = ss.read_slices(s)
+    y, z = sl.profiles[0][:, 0], sl.profiles[0][:, 1]
+    _head_is_up(-1000.0 * y, -1000.0 * z)                 # back in CONTACT's frame (mm): the head's test above
+    msgs = _messages(rec)
+    assert len(msgs) == (1 if sl.repairs else 0) and all(m.startswith(f"{s}: ") for m in msgs)
+    assert (name in Z_UP) == any("z pointed up" in r for r in sl.repairs)
+
+
 def test_the_guard_rail_follows_its_own_design_arcs_read_z_down(shared):
     """The file's header gives its design (MPD1, MPD2: arcs of radius 60 and 250 mm about (-47.6505, -60) and
     (-47.6505, -250), the crown at Y = 0: the file's Y points up). Read z down, the running rail's top lies on

@@ -14,7 +14,9 @@ The field's formats (data in CONTACT's frame: mm, y to the right, z down):
 - :mod:`~switchsurf.io.plain` — two plain columns;
 - :mod:`~switchsurf.io.profile_files` — any of the three profile formats by extension;
 - :mod:`~switchsurf.io.wheels` — wheel profiles in any of them, turned into the track frame;
-- :mod:`~switchsurf.io.clean` — the checks and repairs of a measured profile.
+- :mod:`~switchsurf.io.clean` — the checks and repairs of a measured profile;
+- :mod:`~switchsurf.io.orientation` — which way up a measured profile is (CONTACT's rule), its mirrors
+  and its smoothing, for every reader above.
 """
 
 from . import slcs  # noqa: F401  registers the slices reader of SwitchSurface.from_slices

@@ -21,6 +21,11 @@ begin with a word (not a number, no ``=``) is read so: every line up to the
 first blank line is header, and the points follow; without ``ColumnDef`` a
 point line holds X and Y first, and a third column or more is ignored (with
 one warning), as CONTACT reads it.
+
+The points are then turned into CONTACT's frame, z down, as CONTACT turns a
+MiniProf file (:mod:`switchsurf.io.orientation`): by its rule for the
+profile's kind (``.whl`` a wheel, flange down; anything else a rail, crown
+up), the mirror warned, a profile the rule cannot decide refused by name.
 """
 
 from __future__ import annotations
