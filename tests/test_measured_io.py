@@ -616,3 +616,17 @@ def test_read_wheel_smooths_in_contacts_frame(shared, kernel):
     assert lam == 10.0 and where == str(path)
     assert z.max() == pytest.approx(27.8119)           # CONTACT's frame, mm: the flange tip the largest z
     np.testing.assert_allclose(np.sort(smooth.z), np.sort(plain.z) - 0.0005, rtol=0, atol=1e-15)
+
+
+def test_a_wheel_mirrored_and_repaired_is_said_in_one_warning(tmp_path):
+    """The reader's mirror and the wheel's repair (a planted 10 µm back-step) of one file: one warning."""
+    y, z = _wheel_points()
+    i = 100                                          # on the tread: a step back of 0.02 mm between two points
+    y = np.concatenate([y[:i + 1], [y[i] - 0.02], y[i + 1:]])
+    z = np.concatenate([z[:i + 1], [z[i]], z[i + 1:]])
+    p = _write(tmp_path / "up.whl", y, -z)
+    with pytest.warns(SwitchSurfWarning) as rec:
+        w = ss.read_wheel(p)
+    msgs = _messages(rec)
+    assert len(msgs) == 1 and msgs[0].startswith(f"{p}: z pointed up") and "zig-zag" in msgs[0]
+    assert len(w.y) == len(y) - 1 and w.repairs
