@@ -35,6 +35,8 @@ def ban(points, header="XYPoints={n}\nXOffset=0.0\nYOffset=0.0\nColumnDef=X,Y\n"
 
 
 BAN_POINTS = ["-30.0 10.0", "-10.0 2.0", "0.0 0.0", "10.0 2.0", "30.0 10.0"]
+#: A profile whose z rises from one end to the other: no head for CONTACT's rule to orient.
+MONOTONE = ["-30.0 0.0", "-10.0 2.0", "0.0 4.0", "10.0 6.0", "30.0 8.0"]
 
 
 def prr(points=None, spline="  units.len.f = 1000.\n", type_=0):
@@ -297,6 +299,44 @@ CASES = [
     C("slices-three-column-profile", "read_slices",
       {"s.slcs": slcs(), "p0.txt": "\n".join(f"{r} 0" for r in ARC.splitlines()), "p1.txt": ARC, "p2.txt": ARC},
       words=("p0.txt", "3 numbers", "two columns"), line=1),
+    # --- orientation (CONTACT's rule cannot decide: refused, never guessed) and the readers' options
+    C("ban-orientation-ends-disagree", "read_ban", ban(MONOTONE),
+      words=("b.ban", "cannot tell which way z points in this rail profile", "ends disagree", "mirror_z=False",
+             "mirror_z=True")),
+    C("ban-orientation-flat-ends", "read_ban", ban(["-30.0 0.0", "-10.0 0.0", "0.0 -5.0", "10.0 0.0", "30.0 0.0"]),
+      words=("b.ban", "cannot tell", "near either end", "mirror_z=")),
+    C("txt-orientation-ends-disagree", "read_txt", "\n".join(MONOTONE) + "\n",
+      words=("p.txt", "cannot tell which way z points", "mirror_z=")),
+    C("profile-orientation-ends-disagree", "read_contact_profile", "\n".join(MONOTONE) + "\n",
+      words=("p.txt", "cannot tell which way z points", "mirror_z=")),
+    C("wheel-orientation-hollow", "read_wheel", {"w.whl": ban(["0.0 0.0", "10.0 5.0", "20.0 -3.0", "30.0 4.0",
+                                                               "40.0 1.0"])},
+      words=("w.whl", "wheel profile", "hollow worn wheel", "mirror_z=")),
+    C("slices-orientation-ends-disagree", "read_slices",
+      {"s.slcs": slcs(), "p0.txt": ARC, "p1.txt": "\n".join(MONOTONE), "p2.txt": ARC},
+      words=("p1.txt", "slice 1", "cannot tell which way z points", "mirror_z=")),
+    C("ban-mirror-z-str", "read_ban", ban(BAN_POINTS), {"mirror_z": "yes"}, words=("mirror_z must be True or False",)),
+    C("ban-mirror-z-int", "read_ban", ban(BAN_POINTS), {"mirror_z": 1}, words=("mirror_z must be True or False",)),
+    C("ban-kind-bad", "read_ban", ban(BAN_POINTS), {"kind": "bogie"}, words=("kind", "'bogie'")),
+    C("ban-smooth-negative", "read_ban", ban(BAN_POINTS), {"smooth": -1},
+      words=("smooth = -1.0 must be positive", "smooth=None")),
+    C("ban-smooth-zero", "read_ban", ban(BAN_POINTS), {"smooth": 0}, words=("smooth = 0.0 must be positive",)),
+    C("ban-smooth-str", "read_ban", ban(BAN_POINTS), {"smooth": "10"}, words=("smooth", "str")),
+    C("ban-smooth-nan", "read_ban", ban(BAN_POINTS), {"smooth": float("nan")}, words=("smooth is not finite (NaN)",)),
+    C("prr-smooth-negative", "read_prr", prr(), {"smooth": -2.0}, words=("r.prr", "smooth", "positive")),
+    C("prr-mirror-z-none-str", "read_prr", prr(), {"mirror_z": "None"}, words=("mirror_z must be True or False",)),
+    C("txt-smooth-bool", "read_txt", PLAIN, {"smooth": True}, words=("smooth", "bool")),
+    C("txt-mirror-y-str", "read_txt", PLAIN, {"mirror_y": "left"}, words=("mirror_y must be True or False",)),
+    C("txt-kind-bad", "read_txt", PLAIN, {"kind": "Rail"}, words=("kind", "'Rail'")),
+    C("profile-smooth-inf", "read_contact_profile", PLAIN, {"smooth": float("inf")},
+      words=("smooth is not finite (infinite)",)),
+    C("wheel-smooth-negative", "read_wheel", "@MBench_S1002_v3.prw", {"smooth": -1}, words=("smooth", "positive")),
+    C("wheel-mirror-z-str", "read_wheel", "@MBench_S1002_v3.prw", {"mirror_z": "no"},
+      words=("mirror_z must be True or False",)),
+    C("slices-smooth-negative", "read_slices", {"s.slcs": slcs(), **{f"p{k}.txt": ARC for k in range(3)}},
+      {"smooth": -1}, words=("s.slcs", "smooth", "positive")),
+    C("slices-mirror-y-str", "read_slices", {"s.slcs": slcs(), **{f"p{k}.txt": ARC for k in range(3)}},
+      {"mirror_y": "yes"}, words=("mirror_y must be True or False",)),
     # --- native files
     C("track-comma-decimal", "read_track", track("center,0,0,0,0,0,0,0,0,5"),
       words=("t.csv", "comma decimal separator", "decimal points"), line=4),
@@ -369,12 +409,12 @@ def test_the_probe_is_large_enough():
 def test_decimal_commas_are_read_with_decimal_comma(tmp_path):
     p = tmp_path / "c.txt"
     p.write_text(PLAIN_COMMA)
-    got = ss.read_txt(p, decimal=",")
+    got = ss.read_txt(p, decimal=",", mirror_z=False)         # z rises end to end: not a rail head to orient
     np.testing.assert_array_equal(got.y, [12.5, 13.0, 13.5])
     np.testing.assert_array_equal(got.z, [3.25, 3.5, 3.75])
     p.write_text("12,5;3,25\n13,0;3,5\n")                    # European CSV: ';' between the columns
-    np.testing.assert_array_equal(ss.read_txt(p, decimal=",").z, [3.25, 3.5])
-    assert ss.read_contact_profile(p, decimal=",").n_points == 2
+    np.testing.assert_array_equal(ss.read_txt(p, decimal=",", mirror_z=False).z, [3.25, 3.5])
+    assert ss.read_contact_profile(p, decimal=",", mirror_z=False).n_points == 2
 
 
 def test_decimal_commas_in_every_field_format(tmp_path):
@@ -399,9 +439,9 @@ def test_decimal_commas_in_every_field_format(tmp_path):
 def test_commas_as_separators_read_as_before(tmp_path):
     p = tmp_path / "c.txt"
     p.write_text("1.5,2.5\n3.5, 4.5\n5.5 ,6.5\n")
-    np.testing.assert_array_equal(ss.read_txt(p).z, [2.5, 4.5, 6.5])
+    np.testing.assert_array_equal(ss.read_txt(p, mirror_z=False).z, [2.5, 4.5, 6.5])
     p.write_text("1,2\n3,4\n")                               # ambiguous by default; decimal='.' says commas separate
-    np.testing.assert_array_equal(ss.read_txt(p, decimal=".").y, [1.0, 3.0])
+    np.testing.assert_array_equal(ss.read_txt(p, decimal=".", mirror_z=False).y, [1.0, 3.0])
 
 
 def test_columns_choose_y_and_z(tmp_path):
@@ -410,11 +450,11 @@ def test_columns_choose_y_and_z(tmp_path):
     got = ss.read_txt(p, columns=(1, 2))
     np.testing.assert_array_equal(got.y, [-30.0, 0.0, 30.0])
     np.testing.assert_array_equal(got.z, [10.0, 0.0, 10.0])
-    swapped = ss.read_contact_profile(p, columns=(2, 1))
+    swapped = ss.read_contact_profile(p, columns=(2, 1), mirror_z=False)
     np.testing.assert_array_equal(swapped.y, [10.0, 0.0, 10.0])
     w = tmp_path / "w.txt"
     w.write_text("\n".join(f"0 {r}" for r in ARC.splitlines()))
-    assert ss.read_wheel(w, columns=(1, 2)).y.size == 13
+    assert ss.read_wheel(w, columns=(1, 2), mirror_z=False).y.size == 13
 
 
 def test_simpack_weight_column_stays_allowed(tmp_path):
