@@ -13,6 +13,13 @@
   contact locus (:func:`first_touch`, :func:`contact_scan`), in named steps;
 - :mod:`~switchsurf.contact.results` — what it answers (:class:`Contact`,
   :class:`FirstTouch`, :class:`ContactScan`);
+- :mod:`~switchsurf.contact.wheelset` — a rigid wheelset on a pair of rails
+  (:class:`Wheelset`, :class:`RailPair`, :func:`wheelset_contact`): the lift
+  and roll at which both wheels touch;
+- :mod:`~switchsurf.contact.geometry_table` — the contact geometry functions
+  over S × y (:func:`contact_geometry`, :class:`ContactGeometry`);
+- :mod:`~switchsurf.contact.conicity` — the equivalent conicity of a Δr(y)
+  (:func:`equivalent_conicity`), pure numpy;
 - :mod:`~switchsurf.contact.brute` — a slow, literal brute-force search over
   a 2-D mesh of the wheel surface, kept as the reference the fast path is
   tested and timed against.
@@ -26,6 +33,7 @@ from .placement import ContactError, rail_height  # noqa: F401
 from .results import Contact, ContactScan, FirstTouch  # noqa: F401
 from .search import contact_scan, first_touch  # noqa: F401
 from .wheel import WheelProfile, read_wheel  # noqa: F401
+from .wheelset import RailPair, Wheelset, WheelsetContact, wheelset_contact  # noqa: F401
 
 __all__ = ["WheelProfile", "read_wheel", "first_touch", "contact_scan", "rail_height", "Contact", "FirstTouch",
-           "ContactScan", "ContactError"]
+           "ContactScan", "ContactError", "Wheelset", "RailPair", "WheelsetContact", "wheelset_contact"]
