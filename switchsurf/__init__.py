@@ -31,7 +31,7 @@ from .io.profile_files import read_profile as read_contact_profile
 from .io.slcs import read_slcs, write_slcs, read_slices, write_slices, surface_from_slices
 from .export import surface_mesh, write_mesh, write_obj, write_vtk, write_csv
 from .contact import WheelProfile, read_wheel, first_touch, contact_scan, ContactError
-from .contact import Wheelset, RailPair, wheelset_contact
+from .contact import Wheelset, RailPair, wheelset_contact, contact_geometry, equivalent_conicity
 from .course import demo  # ss.demo.load(): the bundled demo switch (no plotting is imported)
 
 __all__ = [
@@ -51,7 +51,7 @@ __all__ = [
     "surface_from_slices", "surface_mesh", "write_mesh", "write_obj", "write_vtk", "write_csv",
     # wheel-rail contact
     "WheelProfile", "read_wheel", "first_touch", "contact_scan", "ContactError",
-    "Wheelset", "RailPair", "wheelset_contact",
+    "Wheelset", "RailPair", "wheelset_contact", "contact_geometry", "equivalent_conicity",
     # the course's demo data
     "demo",
 ]

@@ -34,6 +34,9 @@ from .results import Contact, ContactScan, FirstTouch  # noqa: F401
 from .search import contact_scan, first_touch  # noqa: F401
 from .wheel import WheelProfile, read_wheel  # noqa: F401
 from .wheelset import RailPair, Wheelset, WheelsetContact, wheelset_contact  # noqa: F401
+from .geometry_table import ContactGeometry, SideGeometry, contact_geometry  # noqa: F401
+from .conicity import equivalent_conicity  # noqa: F401
 
 __all__ = ["WheelProfile", "read_wheel", "first_touch", "contact_scan", "rail_height", "Contact", "FirstTouch",
-           "ContactScan", "ContactError", "Wheelset", "RailPair", "WheelsetContact", "wheelset_contact"]
+           "ContactScan", "ContactError", "Wheelset", "RailPair", "WheelsetContact", "wheelset_contact",
+           "contact_geometry", "ContactGeometry", "SideGeometry", "equivalent_conicity"]
