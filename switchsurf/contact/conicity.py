@@ -98,6 +98,28 @@ def _at(y, F, V, x):
     return V[k] + F[k] * h + 0.5 * slope * h * h
 
 
+def _integral(y, F, V, a, b):
+    """∫_a^b F ds (a <= b, arrays) of the linear interpolant of F, exact: the trapezoids of the partial end
+    intervals plus the samples' V between them, so that a short stretch is never a difference of large V."""
+    ka = np.clip(np.searchsorted(y, a, side="right") - 1, 0, y.size - 2)
+    kb = np.clip(np.searchsorted(y, b, side="right") - 1, 0, y.size - 2)
+
+    def F_at(x, k):
+        return F[k] + (F[k + 1] - F[k]) * (x - y[k]) / (y[k + 1] - y[k])
+
+    Fa, Fb = F_at(a, ka), F_at(b, kb)
+    same = 0.5 * (Fa + Fb) * (b - a)
+    apart = (0.5 * (Fa + F[np.minimum(ka + 1, y.size - 1)]) * (y[np.minimum(ka + 1, y.size - 1)] - a)
+             + (V[kb] - V[np.minimum(ka + 1, y.size - 1)]) + 0.5 * (F[kb] + Fb) * (b - y[kb]))
+    return np.where(ka == kb, same, apart)
+
+
+def _rise(y, F, V, x, yt):
+    """V(yt) − V(x), the potential's rise from x to the turning point yt (exact, see ``_integral``)."""
+    yt = np.full(np.shape(x), yt)
+    return np.where(x <= yt, _integral(y, F, V, np.minimum(x, yt), yt), -_integral(y, F, V, yt, np.maximum(x, yt)))
+
+
 def _turning(y, F, V, j0, E, direction):
     """The turning point on one side of the minimum j0 at energy E: the first place V reaches E (else NaN)."""
     idx = np.arange(j0, y.size) if direction > 0 else np.arange(j0, -1, -1)
@@ -122,7 +144,7 @@ def _half_swing(y, F, V, y0, yt, E):
     w, g = np.polynomial.legendre.leggauss(GAUSS_POINTS)
     w, g = 0.5 * (w + 1.0), 0.5 * g
     x = yt - (yt - y0) * w * w
-    gap = np.maximum(E - _at(y, F, V, x), 0.0)
+    gap = np.maximum(_rise(y, F, V, x, yt), 0.0)        # E = V(yt) exactly: no roundoff at w → 0
     with np.errstate(divide="ignore"):
         f = 2.0 * abs(yt - y0) * w / np.sqrt(2.0 * gap)
     return float(np.sum(g * np.where(np.isfinite(f), f, 0.0)))
