@@ -20,6 +20,9 @@ dependencies:
   - voila>=0.5
   - playwright>=1.40
   - pytest-playwright>=0.4
+  # cluster (optional, pip extra switchsurf[cluster]): contact_geometry(executor=Client(...).get_executor());
+  # conda-forge's dask brings dask.distributed
+  - dask>=2023.1
   # docs
   - sphinx>=7.3
   - pydata-sphinx-theme>=0.15
