@@ -1,0 +1,149 @@
+"""Speed of the wheelset's contact geometry table on the demo turnout, against a baseline in the same process.
+
+Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
+
+1. ``contact_geometry`` of CONTACT's S1002 wheelset (spacing 1.5 m) on the
+   demo turnout — the complete switch as the right rail, a plain stock rail
+   (the mirrored incoming profile) as the left, placed by the gauge rule —
+   over S × y, in this process (one core). Goal: >= 300 wheelset positions
+   per second. Printed: positions per second, the first-touch evaluations
+   (both wheels) a position takes, and the share of the time spent in the
+   surfaces' ``height(S, y, gradient=True)`` (clocked from outside, as in
+   ``bench_contact.py``), with what a faster height would give.
+   ``ss.demo.rails()`` and ``ss.demo.wheelset()`` are used where the package
+   has them; otherwise the pair is built here.
+2. Baseline: scipy's ``NdBSpline`` value + both first derivatives of a cubic
+   tensor spline of the thesis surface's size at 1e5 points, timed
+   interleaved with the table (``_timing``): the table's cost is also given
+   as NdBSpline point evaluations per wheelset position, a figure that does
+   not depend on the machine's speed.
+3. ``height(S, y, gradient=True)`` per point on the thesis-mode demo switch
+   against the same baseline (the issue's 3.3×).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+import warnings
+
+import numpy as np
+
+import switchsurf as ss
+
+from _timing import best_interleaved, machine
+
+
+class TimedHeight:
+    """Clocks a surface's ``height``: installed on the instance (shadowing the method), removed by ``remove``."""
+
+    def __init__(self, surface):
+        self.surface, self.inner = surface, surface.height
+        self.seconds, self.points = 0.0, 0
+        surface.height = self
+
+    def __call__(self, S, y, **options):
+        t0 = time.perf_counter()
+        out = self.inner(S, y, **options)
+        self.seconds += time.perf_counter() - t0
+        self.points += np.size(S)
+        return out
+
+    def remove(self):
+        del self.surface.height
+
+
+def demo_pair():
+    """(rails, wheelset, right surface) of the demo turnout."""
+    if hasattr(ss.demo, "rails") and hasattr(ss.demo, "wheelset"):
+        rails = ss.demo.rails()
+        return rails, ss.demo.wheelset(), rails.right
+    track, sections = ss.demo.load()
+    incoming, outgoing = ss.demo.load_end_profiles()
+    right = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
+    lo, hi = right.S_range
+    Sc = np.linspace(lo, hi, 11)
+    zero = np.zeros_like(Sc)
+    straight = ss.TrackCurve(Sc, Sc, zero, zero, zero, zero, zero, name="left")
+    y, z = -incoming.y[::-1], incoming.z[::-1]                     # the mirror image of the incoming rail
+    left = ss.SwitchSurface(straight, [ss.ProfileSection(float(s), y, z, curve="left") for s in Sc[1:-1]])
+    prw = ss.demo.contact_path("MBench_S1002_v3.prw")
+    ws = ss.Wheelset.by_flange_back(ss.read_wheel(prw, side="left"), ss.read_wheel(prw, side="right"),
+                                    distance=1.360, position=-0.070)
+    return ss.RailPair.by_gauge(left, right, gauge=1.435, depth=0.014), ws, right
+
+
+def _ndbspline(n_S, n_v, n, rng):
+    from scipy.interpolate import NdBSpline
+
+    tS = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_S - 2), [1.0] * 3])
+    tv = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_v - 2), [1.0] * 3])
+    spl = NdBSpline((tS, tv), rng.standard_normal((n_S, n_v)), 3)
+    xi = rng.uniform(0, 1, (n, 2))
+    return lambda: (spl(xi), spl(xi, nu=(1, 0)), spl(xi, nu=(0, 1)))
+
+
+def table(quick):
+    rails, ws, right = demo_pair()
+    lo, hi = rails.S_range
+    S = np.linspace(lo + 0.5, hi - 0.5, 8 if quick else 30)
+    y = np.linspace(-0.006, 0.006, 9 if quick else 11)
+    rng = np.random.default_rng(0)
+    n_base = 100_000
+    base = _ndbspline(right.n_sections, 600, n_base, rng)
+    t_table, t_base = best_interleaved([lambda: ss.contact_geometry(rails, ws, S, y), base], 2 if quick else 3)
+    n = S.size * y.size
+    rate = n / t_table
+    per_point = t_base / n_base
+    print(f"1. contact_geometry, {S.size} S x {y.size} y = {n} wheelset positions on the demo turnout: "
+          f"{rate:.1f} positions/s (goal >= 300), {t_table / n * 1e3:.2f} ms per position")
+    print(f"2. NdBSpline value+gradient: {per_point * 1e6:.3f} us/point; one wheelset position costs "
+          f"{t_table / n / per_point:.0f} NdBSpline point evaluations")
+    # where the time goes: evaluations per position and the share in height
+    from switchsurf.contact.wheelset import solve_wheelsets
+
+    clocks = [TimedHeight(rails.left), TimedHeight(rails.right)]
+    Sf, yf = np.repeat(S, y.size), np.tile(y, S.size)
+    t0 = time.perf_counter()
+    sol = solve_wheelsets(rails, ws, Sf, yf, np.zeros(n))
+    total = time.perf_counter() - t0
+    for c in clocks:
+        c.remove()
+    th = sum(c.seconds for c in clocks)
+    pts = sum(c.points for c in clocks)
+    print(f"   first-touch evaluations of both wheels per position: mean {sol.iterations.mean():.2f}, "
+          f"max {sol.iterations.max()}; height takes {th / total * 100:.0f} % of the time "
+          f"({pts / n:.0f} points per position); with a height as fast as NdBSpline: "
+          f"{n / (total - th + pts * per_point):.0f} positions/s")
+
+
+def heights(quick):
+    rng = np.random.default_rng(1)
+    n = 20_000 if quick else 100_000
+    track, sections = ss.demo.load()
+    incoming, outgoing = ss.demo.load_end_profiles()
+    surf = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
+    S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], 4 * n)
+    b = surf.segment_boundaries(S)
+    y = rng.uniform(np.nanmin(b, axis=1), np.nanmax(b, axis=1))
+    keep = np.isfinite(surf.height(S, y))
+    S, y = S[keep][:n], y[keep][:n]
+    t_h, t_b = best_interleaved([lambda: surf.height(S, y, gradient=True),
+                                 _ndbspline(surf.n_sections, 600, S.size, rng)], 3 if quick else 5)
+    print(f"3. thesis-mode height(gradient=True) on the demo switch: {t_h / S.size * 1e6:.2f} us/point, "
+          f"{t_h / t_b:.2f} x NdBSpline value+gradient")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    print(machine())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ss.SwitchSurfWarning)
+        table(args.quick)
+        heights(args.quick)
+
+
+if __name__ == "__main__":
+    main()
