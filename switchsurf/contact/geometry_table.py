@@ -34,7 +34,7 @@ from .wheelset import check_positions, solve_wheelsets
 __all__ = ["ContactGeometry", "SideGeometry", "contact_geometry", "solve_chunk", "CHUNK", "CSV_FORMAT"]
 
 #: Positions per chunk (one task of an executor; the progress moves once per chunk).
-CHUNK = 64
+CHUNK = 256
 #: First line of a written table.
 CSV_FORMAT = "# switchsurf-contact-geometry v1"
 

@@ -80,8 +80,8 @@ __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSol
 #: Largest |sin| of the bank angle between a rail curve's frame and the centre line's that
 #: :meth:`RailPair.from_track` accepts (the lift is along the rail frame's z; see the module docstring).
 BANK_TOLERANCE = 1e-4
-#: |dz_l − dz_r| (m) at which the two lifts count as equal: the first touch itself is good to 1e-12 m.
-LIFT_TOL = 1e-12
+#: |dz_l − dz_r| (m) at which the two lifts count as equal (0.1 nm: the roll is then good to 1e-10 rad).
+LIFT_TOL = 1e-10
 #: Newton–bisection steps at most per position.
 MAX_ITERATIONS = 60
 #: Largest roll step (rad) before the root is bracketed.
@@ -352,9 +352,8 @@ class RailPair:
                                fix="read it with ss.read_track(path), or use ss.demo.load_track()")
         c = track.center
         S0 = np.array([c.S_range[0]])
-        ends = []
-        for side, curve, surface in (("left", track.left, left), ("right", track.right, right)):
-            ends.append(rail_frames_on_curve(c, curve, S0)[0])
+        ends = [rail_frames_on_curve(c, curve, S0, side=side)[0]
+                for side, curve in (("left", track.left), ("right", track.right))]
         pair = cls(left, right, 1.0)
         y_l, y_r = -ends[0].offset[0, 1], -ends[1].offset[0, 1]
         pair.spacing, pair.offset = float(y_l - y_r), float(0.5 * (y_l + y_r))
@@ -695,7 +694,11 @@ def _evaluate(rails, ws, frames, k, y, theta, yaw, near):
         fr = frames[0] if side == "left" else frames[1]
         sub = RailFrames(fr.S[k], fr.offset[k], None if fr.M is None else fr.M[k])
         q = side_query(sub, ws, side, y[k], theta, yaw[k])
-        out.append(touch_side(getattr(rails, side), getattr(ws, side), q, near))
+        surface = getattr(rails, side)
+        # a rail frame pitched against the centre line's puts the wheel centre a few mm along the rail:
+        # at the very ends of the rail, keep it on the surface
+        q = q._replace(S=np.clip(q.S, *surface.S_range))
+        out.append(touch_side(surface, getattr(ws, side), q, near))
     return out
 
 
