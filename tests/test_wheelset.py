@@ -282,6 +282,13 @@ def test_symmetric_wheelset_on_symmetric_track():
     # the left contact at y mirrors the right one at −y, each in its own rail's frame
     assert np.allclose(t.left.y[0, 5:], -t.right.y[0, :4][::-1], atol=1e-7, rtol=0)
     assert np.allclose(t.left.angle[0, 5:], -t.right.angle[0, :4][::-1], atol=1e-6, rtol=0)
+    # with yaw: the mirror image of (y, yaw) is (−y, −yaw); Δr to 1e-8, the contact being located along the
+    # profile to first_touch's TOL_S (1e-9 m of arc) by two searches that see mirrored numbers
+    for yy, yaw in ((0.003, 0.004), (0.0066, -0.01)):
+        a = ss.wheelset_contact(rails, ws, 1.5, y=yy, yaw=yaw)
+        m = ss.wheelset_contact(rails, ws, 1.5, y=-yy, yaw=-yaw)
+        assert abs(a.delta_r + m.delta_r) < 1e-8 and abs(a.roll + m.roll) < 1e-9 and abs(a.dz - m.dz) < 1e-9
+        assert abs(a.left.contacts[0].x - m.right.contacts[0].x) < 1e-7
 
 
 # ===================================================================== the table
