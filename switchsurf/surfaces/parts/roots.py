@@ -1,18 +1,23 @@
-"""The height of a parts-mode surface: the first root of y(S, v) = y.
+"""The height of a parts-mode surface: the top of the section, the highest root of y(S, v) = y.
 
-Among the v segments [j, j+1] whose y-range contains y, tried in increasing
-v (from the track-centre side), the first root of y(S, v) = y counts, and
-z(S, v) there is the height (CONTACT's rule). On a patch [S_i, S_i+1] ×
+At (S, y) the height is the highest material: among all v with
+y(S, v) = y — a vertical line meets an undercut gauge face, an overhang or a
+small loop of the section spline more than once — the one of greatest
+z(S, v), what a wheel lowered from above meets. On a patch [S_i, S_i+1] ×
 [j, j+1], y is a bicubic in (σ, u) = (S − S_i, v − j); it is bounded on each
 quarter of the piece in S by its 16 tensor-product Bernstein coefficients
-(convex hull; :func:`patch_bounds`). An index of 1 mm bins in y lists, per
-quarter piece, the segments whose bounds meet each bin, in increasing v
-(:func:`height_index`); a candidate is one gather of its 16 polynomial
-coefficients, evaluated at the query's S into a cubic in u; sign changes are
-looked for on four sub-intervals of each candidate, and the first is
-refined by Newton's method (safeguarded by bisection) to 1e-12 in u. Two
-roots closer than a quarter segment (≈ 0.12 mm) can be missed — only at a
-vertical tangent.
+(convex hull; :func:`patch_bounds`), and so is z. An index of 1 mm bins in y
+lists, per quarter piece, the segments whose y bounds meet each bin, highest
+z bound first (:func:`height_index`); a candidate is one gather of its 16
+polynomial coefficients, evaluated at the query's S into a cubic in u. The
+cubic's critical points (a quadratic's roots) cut [0, 1] into at most three
+pieces on which it is monotone, so a sign change on a piece is exactly one
+root, none is missed however close two roots lie; each is refined by
+Newton's method (safeguarded by bisection) to 1e-12 in u, and z there
+decides. A query looks at its candidates highest z bound first and stops
+looking once a root it has found lies at least as high as every bound left,
+so below the top nothing is solved: on a vertical face, where many segments
+meet the bin, usually one or two candidates.
 
 Most of the cost is the number of candidates a query looks at: with bounds
 over whole pieces in S and over the four B-spline coefficients of a segment
@@ -44,10 +49,13 @@ class HeightIndex:
     lo, hi : ndarray, shape (K·n_sub, N − 1)
         Bounds of y over each patch (m), row i·n_sub + m for the sub-piece m
         of S piece i (:func:`patch_bounds`); ±inf where undefined.
+    z_hi : ndarray, shape (K·n_sub, N − 1)
+        Upper bound of z over each patch (m), rows as ``lo``; −inf where
+        undefined.
     start : ndarray of int, shape (K·n_sub, n_bins + 1)
         For sub-piece row r and bin b, the candidates are
         ``segments[start[r, b]:start[r, b + 1]]`` (compressed rows; the
-        segments of a bin sorted in v).
+        segments of a bin sorted by decreasing ``z_hi``).
     segments : ndarray of int
         The candidate segments j, bin after bin, sub-piece after sub-piece.
     y0, width : float
@@ -69,6 +77,7 @@ class HeightIndex:
 
     lo: np.ndarray
     hi: np.ndarray
+    z_hi: np.ndarray
     start: np.ndarray
     segments: np.ndarray
     y0: float
@@ -96,7 +105,7 @@ def _segment_polys(patch):
 
 
 def patch_bounds(patch, n_sub=1, y_poly=None):
-    """Bounds of y over each patch [knots_i, knots_i+1] × [v_j, v_j+1], its S piece cut in ``n_sub``.
+    """Bounds of y (or z) over each patch [knots_i, knots_i+1] × [v_j, v_j+1], its S piece cut in ``n_sub``.
 
     y on a patch is a bicubic in (σ, u); on the sub-piece m, σ = (m + τ)·h/n_sub,
     it is bounded by its 16 tensor-product Bernstein coefficients in (τ, u)
@@ -112,7 +121,8 @@ def patch_bounds(patch, n_sub=1, y_poly=None):
         Sub-pieces each S piece is cut into (equal lengths); 1: whole pieces.
     y_poly : ndarray, shape (K, N − 1, 4, 4), optional
         y of every patch as a polynomial in (σ, u), as in
-        :class:`HeightIndex`; computed from the patch when not given.
+        :class:`HeightIndex` (or z, for its bounds); y computed from the
+        patch when not given.
 
     Returns
     -------
@@ -170,17 +180,18 @@ def height_index(patch, width=1e-3, n_sub=N_SUB):
     Returns
     -------
     HeightIndex
-        The bounds, the candidate segments of each (sub-piece, bin) in
-        increasing v, and the patches' polynomials in (σ, u); with no
-        defined patch, an index with no candidates.
+        The bounds, the candidate segments of each (sub-piece, bin) by
+        decreasing upper bound of z, and the patches' polynomials in (σ, u);
+        with no defined patch, an index with no candidates.
     """
     y_poly, z_poly = _segment_polys(patch)
     lo, hi = patch_bounds(patch, n_sub, y_poly)
+    z_hi = patch_bounds(patch, n_sub, z_poly)[1]
     R = lo.shape[0]
     fin = np.isfinite(lo)
     if not np.any(fin):
-        return HeightIndex(lo, hi, np.zeros((R, 2), dtype=np.intp), np.zeros(0, dtype=np.intp), 0.0, width,
-                           y_poly, z_poly, n_sub)
+        return HeightIndex(lo, hi, z_hi, np.zeros((R, 2), dtype=np.intp), np.zeros(0, dtype=np.intp), 0.0,
+                           width, y_poly, z_poly, n_sub)
     y0 = float(np.min(lo[fin]))
     nb = int(np.floor((np.max(hi[fin]) - y0) / width)) + 1
     ii, jj = np.nonzero(fin)                                   # ordered by sub-piece, then v
@@ -189,17 +200,17 @@ def height_index(patch, width=1e-3, n_sub=N_SUB):
     rep = np.repeat(np.arange(ii.size), span)
     bins = b0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
     key = ii[rep] * nb + bins                                  # (sub-piece, bin) of every entry
-    order = np.argsort(key, kind="stable")                     # stable: v stays increasing within a bin
+    order = np.lexsort((-z_hi[ii, jj][rep], key))              # within a bin: the highest z bound first
     counts = np.bincount(key, minlength=R * nb).reshape(R, nb)
     start = np.zeros((R, nb + 1), dtype=np.intp)
     flat = np.concatenate([[0], np.cumsum(counts.ravel())])
     start[:, :nb] = flat[:-1].reshape(R, nb)
     start[:, nb] = flat[1:].reshape(R, nb)[:, -1]
-    return HeightIndex(lo, hi, start, jj[rep][order].astype(np.intp), y0, width, y_poly, z_poly, n_sub)
+    return HeightIndex(lo, hi, z_hi, start, jj[rep][order].astype(np.intp), y0, width, y_poly, z_poly, n_sub)
 
 
 def solve_v(patch, index, S, y, *, chunk=4096, jet=0):
-    """v of the surface point at lateral position y: the first root of y(S, v) = y in increasing v.
+    """v of the surface point at lateral position y: the root of y(S, v) = y where z(S, v) is highest.
 
     Parameters
     ----------
@@ -216,7 +227,9 @@ def solve_v(patch, index, S, y, *, chunk=4096, jet=0):
     Returns
     -------
     v : ndarray, shape (Q,)
-        v (real); NaN where no present part covers y.
+        v (real) of the top of the section at (S, y); NaN where no present
+        part covers y. Of two roots equally high (one on a segment join,
+        found from both sides), either.
     J : ndarray, shape (Q, 2, 2, 2), with ``jet``
         J[q, a, b] = ∂^(a+b)(y, z)/∂v^a ∂S^b at (v, S); NaN where v is (and
         the derivatives with ``jet=1``).
@@ -246,89 +259,129 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
     """:func:`solve_v` on the pieces ``i_all`` at local positions ``sig_all``: (v, J or an empty array)."""
     v_out = np.full(y.size, np.nan)
     J_out = np.full((y.size, 2, 2, 2) if jet else (y.size, 0, 0, 0), np.nan)
-    lo_b, hi_b, start, segments = index.lo, index.hi, index.start, index.segments
-    nb, nj, n_sub = index.n_bins, index.y_poly.shape[1], index.n_sub
+    nj = index.y_poly.shape[1]
     h = np.diff(patch.knots)
     flat_y, flat_z = index.y_poly.reshape(-1, 4, 4), index.z_poly.reshape(-1, 4, 4)
-    sub = np.linspace(0.0, 1.0, 5)
-    Usub = sub[None, :] ** np.arange(4)[:, None]           # (4, 5): u^a at the sub-points
     for c0 in range(0, y.size, chunk):
         sl = slice(c0, c0 + chunk)
         i, sig, yq = i_all[sl], sig_all[sl], y[sl]
-        m = np.clip((sig * (n_sub / h[i])).astype(np.intp), 0, n_sub - 1)    # the sub-piece in S
-        row = i * n_sub + m
-        with np.errstate(invalid="ignore"):
-            bq = np.floor((yq - index.y0) / index.width)
-        inrange = (bq >= 0) & (bq < nb)
-        bq = np.where(inrange, bq, 0).astype(np.intp)
-        first, last = start[row, bq], start[row, bq + 1]
-        n = np.where(inrange, last - first, 0)
-        qq = np.repeat(np.arange(i.size), n)            # one row per candidate, by query then v
-        jj = segments[np.repeat(first, n) + (np.arange(qq.size) - np.repeat(np.cumsum(n) - n, n))]
-        rq = row[qq]
-        keep = (lo_b[rq, jj] <= yq[qq]) & (hi_b[rq, jj] >= yq[qq])
-        qq, jj = qq[keep], jj[keep]
-        iq = i[qq]
+        qq, rows, zb = _candidates(index, i, sig, h[i], yq)
         if qq.size == 0:
             continue
-        # Candidates come sorted by query, then by v. Look at each query's first candidate, then at
-        # the next one of the queries still without a root, and so on: most roots are found at once.
-        heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
-        rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
-        open_ = np.ones(i.size, dtype=bool)
-        hits, hit_poly, hit_sub, hit_f = [], [], [], []
-        for r in range(3):                                    # the first two one by one, then all the rest
-            cand = np.flatnonzero(rank >= 2 if r == 2 else rank == r)     # in query-then-v order
-            cand = cand[open_[qq[cand]]]
-            if cand.size == 0:
-                break
-            qc = qq[cand]
-            poly = _at_S(np.take(flat_y, iq[cand] * nj + jj[cand], axis=0), sig[qc])   # (nc, 4) in u
-            poly[:, 0] -= yq[qc]
-            f = poly @ Usub                                   # (nc, 5) values at the sub-points
-            f[np.abs(f) < 1e-15] = 0.0                        # a root at a segment end counts once found
-            sgn = f[:, :-1] * f[:, 1:] <= 0                   # sign change (or zero) per sub-interval
-            has = np.flatnonzero(sgn.any(axis=1))
-            if r == 2 and has.size:                           # in query-then-v order: each query's first
-                has = has[np.r_[True, qc[has][1:] != qc[has][:-1]]]
-            open_[qc[has]] = False
-            first_sub = np.argmax(sgn[has], axis=1)
-            hits.append(cand[has])
-            hit_poly.append(poly[has])
-            hit_sub.append(first_sub)
-            hit_f.append(f[has, first_sub])
-        if not hits:
-            continue
-        sel = np.concatenate(hits)
-        if sel.size == 0:
-            continue
-        poly, b, f_lo = np.concatenate(hit_poly), np.concatenate(hit_sub), np.concatenate(hit_f)
-        q, j = qq[sel], jj[sel]
-        u = _first_root(poly, sub[b], sub[b + 1], f_lo)
-        v_out[c0 + q] = j + u
+        row, u, Py, Pz = _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq)
+        q = np.flatnonzero(row >= 0)
+        v_out[c0 + q] = row[q] % nj + u[q]
         if jet:
-            rows = iq[sel] * nj + j
-            s_ = sig[q]
-            J = np.full((q.size, 2, 2, 2), np.nan)
-            Gz = np.take(flat_z, rows, axis=0)
-            Py = poly.copy()
-            Py[:, 0] += yq[q]                                 # y's cubic in u at S, as found above
-            # c[:, r, a, x]: the cubic in u of ∂^a/∂S^a of y (x = 0) and z (x = 1), a < 2 with the slopes
-            na = 2 if jet > 1 else 1
-            c = np.empty((4, q.size, na, 2))
-            c[:, :, 0, 0], c[:, :, 0, 1] = _in_u(Py), _in_u(_at_S(Gz, s_))
-            if jet > 1:
-                Gy = np.take(flat_y, rows, axis=0)
-                c[:, :, 1, 0], c[:, :, 1, 1] = _in_u(_at_S(Gy, s_, 1)), _in_u(_at_S(Gz, s_, 1))
-            uu = u[:, None, None]
-            J[:, 0, :na] = horner(c, uu)
-            if jet > 1:
-                J[:, 1] = horner(polyder(c), uu)              # ∂/∂v = ∂/∂u
-            J_out[c0 + q] = J
+            J_out[c0 + q] = _jet(flat_y, flat_z, row[q], sig[q], u[q], Py[q], Pz[q], jet)
     return v_out, J_out
 
 
-def _first_root(poly, lo, hi, flo):
+def _candidates(index, i, sig, h, yq):
+    """Candidate patches of the queries, by query, highest z bound first: (query, patch row, z bound).
+
+    A candidate is a patch of the query's S piece ``i`` (of length ``h``) whose y bounds on the
+    query's sub-piece contain its y; its row indexes ``y_poly`` and ``z_poly`` flattened to
+    (K·(N − 1), 4, 4).
+    """
+    nb, nj, n_sub = index.n_bins, index.y_poly.shape[1], index.n_sub
+    row = i * n_sub + np.clip((sig * (n_sub / h)).astype(np.intp), 0, n_sub - 1)    # the sub-piece in S
+    with np.errstate(invalid="ignore"):
+        bq = np.floor((yq - index.y0) / index.width)
+    inrange = (bq >= 0) & (bq < nb)
+    bq = np.where(inrange, bq, 0).astype(np.intp)
+    first, last = index.start[row, bq], index.start[row, bq + 1]
+    n = np.where(inrange, last - first, 0)
+    qq = np.repeat(np.arange(i.size), n)
+    jj = index.segments[np.repeat(first, n) + (np.arange(qq.size) - np.repeat(np.cumsum(n) - n, n))]
+    rq = row[qq]
+    keep = (index.lo[rq, jj] <= yq[qq]) & (index.hi[rq, jj] >= yq[qq])
+    qq, jj, rq = qq[keep], jj[keep], rq[keep]
+    return qq, i[qq] * nj + jj, index.z_hi[rq, jj]
+
+
+def _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq):
+    """Per query, the highest root among its candidates ``(qq, rows, zb)`` (by query, z bound down).
+
+    Candidates are looked at in rounds — each query's first, then its second, then all the
+    rest at once — and in each round only those whose z bound lies above the highest root the
+    query has found: most queries are answered by their first candidate.
+
+    Returns
+    -------
+    row : ndarray of int, shape (nq,)
+        Patch row of the top root; −1 where there is none.
+    u : ndarray, shape (nq,)
+        The root in that patch's segment, in [0, 1].
+    Py, Pz : ndarray, shape (nq, 4)
+        The cubics in u of y and z at the query's S there (ascending powers).
+    """
+    nq = sig.size
+    best_z, best_u, best_row = np.full(nq, -np.inf), np.full(nq, np.nan), np.full(nq, -1)
+    Py, Pz = np.zeros((nq, 4)), np.zeros((nq, 4))
+    heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
+    rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
+    for r in range(3):                                        # the first two one by one, then all the rest
+        cand = np.flatnonzero(rank >= 2 if r == 2 else rank == r)
+        cand = cand[zb[cand] > best_z[qq[cand]]]
+        if cand.size == 0:
+            continue
+        qc, s_ = qq[cand], sig[qq[cand]]
+        poly = _at_S(np.take(flat_y, rows[cand], axis=0), s_)    # (nc, 4) in u
+        poly[:, 0] -= yq[qc]
+        k, u = _roots(poly)                                   # every root, by candidate k
+        if k.size == 0:
+            continue
+        pz = _at_S(np.take(flat_z, rows[cand[k]], axis=0), s_[k])
+        z = horner(_in_u(pz), u)
+        q = qc[k]
+        order = np.lexsort((z, q))                            # each query's highest root of the round
+        top = order[np.r_[q[order][1:] != q[order][:-1], True]]
+        top = top[z[top] > best_z[q[top]]]
+        qt = q[top]
+        best_z[qt], best_u[qt], best_row[qt] = z[top], u[top], rows[cand[k[top]]]
+        Py[qt], Pz[qt] = poly[k[top]], pz[top]
+        Py[qt, 0] += yq[qt]                                   # y's own cubic, not y − y_q
+    return best_row, best_u, Py, Pz
+
+
+def _roots(poly):
+    """Every root in [0, 1] of the cubics ``poly`` (n, 4; powers u^0..u^3): (which cubic, root), flat.
+
+    The critical points cut [0, 1] into at most three pieces on each of which the cubic is
+    monotone: a sign change (or a zero) on a piece is one root. Points that are no critical point
+    (a negative discriminant, rounding) only cut a monotone piece again, which changes nothing.
+    """
+    a, b, c = 3.0 * poly[:, 3], 2.0 * poly[:, 2], poly[:, 1]          # the derivative a·u² + b·u + c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = -0.5 * (b + np.copysign(np.sqrt(np.maximum(b * b - 4.0 * a * c, 0.0)), b))
+        r = np.stack([w / a, c / w], axis=1)                  # both roots, without cancellation
+    r = np.where(np.isfinite(r), np.clip(r, 0.0, 1.0), 1.0)
+    r.sort(axis=1)
+    P = np.concatenate([np.zeros((r.shape[0], 1)), r, np.ones((r.shape[0], 1))], axis=1)   # (n, 4)
+    f = poly[:, :1] + P * (poly[:, 1:2] + P * (poly[:, 2:3] + P * poly[:, 3:4]))
+    f[np.abs(f) < 1e-15] = 0.0                                # a root at a segment end counts once found
+    k, m = np.nonzero(f[:, :-1] * f[:, 1:] <= 0)
+    return k, _root_in(poly[k], P[k, m], P[k, m + 1], f[k, m])
+
+
+def _jet(flat_y, flat_z, rows, s, u, Py, Pz, jet):
+    """J (n, 2, 2, 2) of :func:`solve_v` at the roots u of the patch rows at σ = s, from their cubics in u."""
+    J = np.full((u.size, 2, 2, 2), np.nan)
+    # c[:, r, a, x]: the cubic in u of ∂^a/∂S^a of y (x = 0) and z (x = 1), a < 2 with the slopes
+    na = 2 if jet > 1 else 1
+    c = np.empty((4, u.size, na, 2))
+    c[:, :, 0, 0], c[:, :, 0, 1] = _in_u(Py), _in_u(Pz)
+    if jet > 1:
+        c[:, :, 1, 0] = _in_u(_at_S(np.take(flat_y, rows, axis=0), s, 1))
+        c[:, :, 1, 1] = _in_u(_at_S(np.take(flat_z, rows, axis=0), s, 1))
+    uu = u[:, None, None]
+    J[:, 0, :na] = horner(c, uu)
+    if jet > 1:
+        J[:, 1] = horner(polyder(c), uu)                      # ∂/∂v = ∂/∂u
+    return J
+
+
+def _root_in(poly, lo, hi, flo):
     """Root in [lo, hi] of the cubics ``poly`` (r, 4; powers u^0..u^3), each with a sign change there.
 
     Newton's method from the regula falsi point, a few steps for all roots
@@ -347,8 +400,7 @@ def _first_root(poly, lo, hi, flo):
             u = u - step
     slow = ~(np.abs(step) < 1e-12) | ~((u >= lo) & (u <= hi))
     if np.any(slow):
-        u[slow] = _bracketed_root(poly[slow], np.asarray(lo, float)[slow], np.asarray(hi, float)[slow],
-                                  np.asarray(flo, float)[slow])
+        u[slow] = _bracketed_root(poly[slow], lo[slow], hi[slow], flo[slow])
     return u
 
 
