@@ -302,9 +302,9 @@ def _candidates(index, i, sig, h, yq):
 def _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq):
     """Per query, the highest root among its candidates ``(qq, rows, zb)`` (by query, z bound down).
 
-    Candidates are looked at in rounds — each query's first, then its second, then all the
-    rest at once — and in each round only those whose z bound lies above the highest root the
-    query has found: most queries are answered by their first candidate.
+    Candidates are looked at in two rounds — each query's first, then all the rest at once,
+    only those whose z bound lies above the root the query has found: most queries are
+    answered by their first candidate.
 
     Returns
     -------
@@ -320,37 +320,77 @@ def _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq):
     Py, Pz = np.zeros((nq, 4)), np.zeros((nq, 4))
     heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
     rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
-    for r in range(3):                                        # the first two one by one, then all the rest
-        cand = np.flatnonzero(rank >= 2 if r == 2 else rank == r)
+    for r in range(2):                                        # the first, then all the rest at once
+        cand = np.flatnonzero(rank >= 1 if r == 1 else rank == 0)
         cand = cand[zb[cand] > best_z[qq[cand]]]
         if cand.size == 0:
             continue
         qc, s_ = qq[cand], sig[qq[cand]]
         poly = _at_S(np.take(flat_y, rows[cand], axis=0), s_)    # (nc, 4) in u
         poly[:, 0] -= yq[qc]
-        k, u = _roots(poly)                                   # every root, by candidate k
+        k, u = _roots(poly)                                   # every root, of candidate k
         if k.size == 0:
             continue
         pz = _at_S(np.take(flat_z, rows[cand[k]], axis=0), s_[k])
         z = horner(_in_u(pz), u)
-        q = qc[k]
-        order = np.lexsort((z, q))                            # each query's highest root of the round
-        top = order[np.r_[q[order][1:] != q[order][:-1], True]]
-        top = top[z[top] > best_z[q[top]]]
-        qt = q[top]
+        top = _highest(qc[k], z, nq)                          # each query's highest root of the round
+        top = top[z[top] > best_z[qc[k[top]]]]
+        qt = qc[k[top]]
         best_z[qt], best_u[qt], best_row[qt] = z[top], u[top], rows[cand[k[top]]]
         Py[qt], Pz[qt] = poly[k[top]], pz[top]
         Py[qt, 0] += yq[qt]                                   # y's own cubic, not y − y_q
     return best_row, best_u, Py, Pz
 
 
+def _highest(q, z, nq):
+    """Indices into (q, z) of the highest z of each query q (any order, q < nq)."""
+    count = np.bincount(q, minlength=nq)
+    one = count[q] == 1
+    if np.all(one):
+        return np.arange(q.size)
+    several = np.flatnonzero(~one)
+    order = several[np.lexsort((z[several], q[several]))]
+    last = order[np.r_[q[order][1:] != q[order][:-1], True]]
+    return np.concatenate([np.flatnonzero(one), last])
+
+
 def _roots(poly):
     """Every root in [0, 1] of the cubics ``poly`` (n, 4; powers u^0..u^3): (which cubic, root), flat.
 
-    The critical points cut [0, 1] into at most three pieces on each of which the cubic is
-    monotone: a sign change (or a zero) on a piece is one root. Points that are no critical point
-    (a negative discriminant, rounding) only cut a monotone piece again, which changes nothing.
+    A cubic whose derivative's Bernstein coefficients c1, c1 + c2, c1 + 2·c2 + 3·c3 share a
+    sign is monotone: a root there is a sign change between two of u = 0, 1/4, ..., 1 (almost
+    every candidate). Otherwise its critical points cut [0, 1] into at most three pieces on each of
+    which it is monotone: a sign change (or a zero) on a piece is one root. Points that are no
+    critical point (a negative discriminant, rounding) only cut a monotone piece again, which
+    changes nothing.
     """
+    c1, c2, c3 = poly[:, 1], poly[:, 2], poly[:, 3]
+    d1 = c1 + c2
+    d2 = d1 + c2 + 3.0 * c3
+    mono = ((c1 > 0) & (d1 > 0) & (d2 > 0)) | ((c1 < 0) & (d1 < 0) & (d2 < 0))
+    # a monotone cubic: its values at u = 0, 1/4, ..., 1, and the quarter with the sign change,
+    # a bracket short enough for a few Newton steps from its regula falsi point
+    f = poly @ _U_QUARTERS
+    f[np.abs(f) < 1e-15] = 0.0                                # a root at a segment end counts once found
+    sgn = f[:, :-1] * f[:, 1:] <= 0
+    k = np.flatnonzero(mono & sgn.any(axis=1))
+    b = np.argmax(sgn[k], axis=1)
+    lo, flo = _QUARTERS[b], f[k, b]
+    hi = _QUARTERS[b + 1]
+    bent = np.flatnonzero(~mono)
+    if bent.size:
+        kb, lob, hib, flob = _monotone_pieces(poly[bent])
+        k, lo, hi, flo = (np.concatenate(x) for x in ((k, bent[kb]), (lo, lob), (hi, hib), (flo, flob)))
+    return k, _root_in(poly[k], lo, hi, flo)
+
+
+_QUARTERS = np.linspace(0.0, 1.0, 5)
+_U_QUARTERS = _QUARTERS[None, :] ** np.arange(4)[:, None]     # (4, 5): u^a at the quarter points
+
+
+def _monotone_pieces(poly):
+    """The pieces [lo, hi] of [0, 1] between the critical points of the cubics ``poly`` (n, 4) with a
+    sign change: (which cubic, lo, hi, value at lo)."""
     a, b, c = 3.0 * poly[:, 3], 2.0 * poly[:, 2], poly[:, 1]          # the derivative a·u² + b·u + c
     with np.errstate(divide="ignore", invalid="ignore"):
         w = -0.5 * (b + np.copysign(np.sqrt(np.maximum(b * b - 4.0 * a * c, 0.0)), b))
@@ -359,9 +399,19 @@ def _roots(poly):
     r.sort(axis=1)
     P = np.concatenate([np.zeros((r.shape[0], 1)), r, np.ones((r.shape[0], 1))], axis=1)   # (n, 4)
     f = poly[:, :1] + P * (poly[:, 1:2] + P * (poly[:, 2:3] + P * poly[:, 3:4]))
-    f[np.abs(f) < 1e-15] = 0.0                                # a root at a segment end counts once found
+    f[np.abs(f) < 1e-15] = 0.0
     k, m = np.nonzero(f[:, :-1] * f[:, 1:] <= 0)
-    return k, _root_in(poly[k], P[k, m], P[k, m + 1], f[k, m])
+    lo, hi, flo = P[k, m], P[k, m + 1], f[k, m]
+    # and its quarter with the sign change, as for a monotone cubic: a start close enough for Newton
+    Q = lo[:, None] + (hi - lo)[:, None] * _QUARTERS[None, 1:4]
+    pk = poly[k]
+    fQ = pk[:, :1] + Q * (pk[:, 1:2] + Q * (pk[:, 2:3] + Q * pk[:, 3:4]))
+    fQ[np.abs(fQ) < 1e-15] = 0.0
+    Q = np.concatenate([lo[:, None], Q, hi[:, None]], axis=1)
+    fQ = np.concatenate([flo[:, None], fQ, f[k, m + 1][:, None]], axis=1)
+    b = np.argmax(fQ[:, :-1] * fQ[:, 1:] <= 0, axis=1)
+    r = np.arange(k.size)
+    return k, Q[r, b], Q[r, b + 1], fQ[r, b]
 
 
 def _jet(flat_y, flat_z, rows, s, u, Py, Pz, jet):
