@@ -92,6 +92,27 @@ def _source_where(source):
     return dict(file=text)
 
 
+def _undercut(y, z, i):
+    """What and fix of nodes whose y goes back after node i (y increasing before): out of order, or
+    an undercut or overhanging face, which thesis mode cannot take (z must be a function of y)."""
+    j = i + 1
+    while j + 1 < y.size and y[j + 1] < y[j]:
+        j += 1
+    run = f" and y keeps decreasing to node {j} (y = {1000 * y[j]:.6g} mm)" if j > i + 1 else ""
+    ym = 0.5 * (y[i] + y[j])
+    side = np.sign(y - ym)
+    meets = int(np.count_nonzero(side[1:] != side[:-1]))
+    at = f" (the vertical line y = {1000 * ym:.6g} mm meets the profile {meets} times)" if meets > 1 else ""
+    what = (f"y is not increasing: node {i + 1} (y = {1000 * y[i + 1]:.6g} mm, z = {1000 * z[i + 1]:.6g} mm) "
+            f"comes after node {i} (y = {1000 * y[i]:.6g} mm, z = {1000 * z[i]:.6g} mm){run} — nodes out of "
+            f"order, or an undercut or overhanging face{at}, which a thesis-mode section, a graph z(y), "
+            "cannot follow")
+    fix = ("an undercut or overhanging profile needs parts mode, whose sections are parametric curves "
+           "(switchsurf.SliceSet.from_arrays(S, profiles) or read_slices, then PartsSurface; its height is "
+           "the top of the section); nodes out of order: sort the nodes by y")
+    return what, fix
+
+
 def _located(where, make, *args, **kwargs):
     """``make(*args, **kwargs)``, an error it raises without a place given the section's ``where``."""
     try:
@@ -285,7 +306,7 @@ class ProfileSection:
         y = real(y, "y", error=ProfileError, allow_nan=True, allow_inf=True, **where)
         z = real(z, "z", error=ProfileError, allow_nan=True, allow_inf=True, **where)
         y, z = profile_points(y, z, where, noun="node")
-        self._check_nodes(y, kind)
+        self._check_nodes(y, z, kind)
         self.y = readonly(y)
         self.z = readonly(z)
         if kind == "smoothing" and spline_choice.lam is None:
@@ -303,7 +324,7 @@ class ProfileSection:
 
     # -- construction helpers -------------------------------------------------
 
-    def _check_nodes(self, y, kind):
+    def _check_nodes(self, y, z, kind):
         """Refuse too few nodes for the kind, and y that does not increase strictly."""
         if y.size < MIN_NODES[kind]:
             raise ProfileError(
@@ -316,10 +337,12 @@ class ProfileSection:
             if dy[i] == 0:
                 what = f"duplicate y = {1000 * y[i]:.6g} mm at nodes {i} and {i + 1}"
                 fix = "remove the duplicate node (y must be strictly increasing)"
+            elif np.all(dy < 0):
+                what = (f"y decreases from node 0 (y = {1000 * y[0]:.6g} mm) to node {y.size - 1} "
+                        f"(y = {1000 * y[-1]:.6g} mm): y is not increasing")
+                fix = "reverse the nodes (a profile measured in the other direction must be reversed)"
             else:
-                what = (f"y is not increasing: node {i + 1} (y = {1000 * y[i + 1]:.6g} mm) comes after "
-                        f"node {i} (y = {1000 * y[i]:.6g} mm)")
-                fix = "sort the nodes by y (a profile measured in the other direction must be reversed)"
+                what, fix = _undercut(y, z, i)
             raise ProfileError(what, **self._where, fix=fix)
 
     @property

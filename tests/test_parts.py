@@ -102,7 +102,7 @@ class ReferenceScheme:
         roots = [r for r in sorted(roots) if 0 <= r <= self.N - 1 and ok[min(int(r), self.N - 2)]]
         if not roots:
             return np.nan
-        return float(b(roots[0])[1])
+        return float(max(b(r)[1] for r in roots))          # the top of the section
 
 
 @functools.cache

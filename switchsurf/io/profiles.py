@@ -118,7 +118,9 @@ def read_profiles(path, spline="cubic", **options):
                 f"this row {what} of the row before (y = {1000 * y[k]:.6g} mm after "
                 f"{1000 * y[k - 1]:.6g} mm); y must increase strictly within a section",
                 file=path, line=int(lines[k]), section=sid, S=float(S[a]),
-                fix="sort the section's rows by y and remove duplicates")
+                fix="sort the section's rows by y and remove duplicates; a profile with an undercut or "
+                    "overhanging face (a vertical line meets it more than once) needs parts mode: "
+                    "SliceSet.from_arrays or read_slices, then PartsSurface")
         try:
             sec = ProfileSection(float(S[a]), y[a:b], z[a:b], spline, curve=curve, label=sid,
                                  source=f"{path}:{int(lines[a])}", **options)

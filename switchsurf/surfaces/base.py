@@ -963,8 +963,9 @@ class RunningSurface(abc.ABC):
 
         Finds the segment (part) and t with y(t, S) = y (:meth:`locate`) and
         returns z(t, S): the material that is there, the highest where two
-        segments overlap in y (parts mode: CONTACT's rule, the first root from
-        the track-centre side), NaN where there is none — beyond the rail, or
+        segments overlap in y (parts mode: the top of the section, where an
+        undercut or overhanging face meets the vertical line more than once),
+        NaN where there is none — beyond the rail, or
         where a segment is absent (before the blade's toe). The gradient of
         z(S, y) follows from the local derivatives at that point:
 

@@ -62,6 +62,14 @@ whole curve (CONTACT extrapolates constantly; the two agree beyond the blend
 zones), with ``"error"`` it refuses S outside the slices. Where a part is
 absent, points, tangents and normals are NaN, and ``height`` is NaN where no
 present part covers y.
+
+Height
+------
+``height(S, y)`` is the top of the material at (S, y), what a wheel lowered
+from above meets: where a vertical line meets the section more than once —
+an undercut gauge face of a worn rail, an overhang, a small loop the section
+spline makes at a sharp corner — the crossing of greatest z, and the
+gradient is that branch's (:mod:`~switchsurf.surfaces.parts.roots`).
 """
 
 from __future__ import annotations
@@ -292,9 +300,10 @@ class PartsSurface(RunningSurface):
     def locate(self, S, y, *, missing="raise"):
         """Part and t of the surface point at lateral position y (track frame).
 
-        The v found is that of :meth:`height`: the first root of
-        y(S, v) = y in increasing v (:mod:`~switchsurf.surfaces.parts.roots`).
-        A point on a part join is given as the start (t = 0) of the later part.
+        The v found is that of :meth:`height`: the root of y(S, v) = y where
+        z is highest, the top of the section where a vertical line meets it
+        more than once (:mod:`~switchsurf.surfaces.parts.roots`). A point on a
+        part join is given as the start (t = 0) of the later part.
 
         Parameters
         ----------
@@ -359,9 +368,9 @@ class SliceSection:
     It answers what plots and views ask of a :class:`~switchsurf.profile.ProfileSection`:
     ``S``, the points' ``y`` and ``z``, ``sec(y)``, ``breakpoints`` and
     ``segment_ends(j)``. A slice is a parametric curve, so ``sec(y)`` is the
-    surface's height at this slice's S (the first root from the track-centre
-    side where a vertical face makes y ambiguous); the surface reproduces the
-    slice there.
+    surface's height at this slice's S (the top of the section where an
+    undercut or overhanging face makes y ambiguous); the surface reproduces
+    the slice there.
 
     Parameters
     ----------
