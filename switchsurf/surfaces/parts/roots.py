@@ -23,7 +23,13 @@ Most of the cost is the number of candidates a query looks at: with bounds
 over whole pieces in S and over the four B-spline coefficients of a segment
 (an earlier index), a random query over the 20-slice UK set evaluated 6.3
 candidates on average; with the tensor Bernstein bounds on quarter pieces,
-1.2 (``benchmarks/bench_slices.py`` times it).
+1.5 candidates meet it, of which it evaluates 1.4 (a measured rail as two
+slices: 1.0). Taking the first root from the track-centre side instead (an
+earlier rule, wrong under an undercut) evaluated fewer, a neighbouring
+segment uphill being ruled out without a look: per random query the top
+costs 1.1–1.3 times as much, and a contact scan (``contact_scan`` over the
+UK set, a measured rail) 1.03–1.06 times (``benchmarks/bench_slices.py`` and
+``bench_contact.py`` time it).
 """
 
 from __future__ import annotations
