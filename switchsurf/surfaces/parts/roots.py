@@ -271,10 +271,10 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
     for c0 in range(0, y.size, chunk):
         sl = slice(c0, c0 + chunk)
         i, sig, yq = i_all[sl], sig_all[sl], y[sl]
-        qq, rows, zb = _candidates(index, i, sig, h[i], yq)
+        qq, rows, rq, jj = _candidates(index, i, sig, h[i], yq)
         if qq.size == 0:
             continue
-        row, u, Py, Pz = _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq)
+        row, u, Py, Pz = _top_roots(flat_y, flat_z, qq, rows, lambda c: index.z_hi[rq[c], jj[c]], sig, yq)
         q = np.flatnonzero(row >= 0)
         v_out[c0 + q] = row[q] % nj + u[q]
         if jet:
@@ -283,11 +283,11 @@ def _solve(patch, index, i_all, sig_all, y, chunk, jet):
 
 
 def _candidates(index, i, sig, h, yq):
-    """Candidate patches of the queries, by query, highest z bound first: (query, patch row, z bound).
+    """Candidate patches of the queries, by query, highest z bound first: (query, patch row, index row, segment).
 
     A candidate is a patch of the query's S piece ``i`` (of length ``h``) whose y bounds on the
-    query's sub-piece contain its y; its row indexes ``y_poly`` and ``z_poly`` flattened to
-    (K·(N − 1), 4, 4).
+    query's sub-piece contain its y; its patch row indexes ``y_poly`` and ``z_poly`` flattened to
+    (K·(N − 1), 4, 4), its index row and segment the bounds (``z_hi[row, segment]``).
     """
     nb, nj, n_sub = index.n_bins, index.y_poly.shape[1], index.n_sub
     row = i * n_sub + np.clip((sig * (n_sub / h)).astype(np.intp), 0, n_sub - 1)    # the sub-piece in S
@@ -302,15 +302,15 @@ def _candidates(index, i, sig, h, yq):
     rq = row[qq]
     keep = (index.lo[rq, jj] <= yq[qq]) & (index.hi[rq, jj] >= yq[qq])
     qq, jj, rq = qq[keep], jj[keep], rq[keep]
-    return qq, i[qq] * nj + jj, index.z_hi[rq, jj]
+    return qq, i[qq] * nj + jj, rq, jj
 
 
-def _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq):
-    """Per query, the highest root among its candidates ``(qq, rows, zb)`` (by query, z bound down).
+def _top_roots(flat_y, flat_z, qq, rows, z_hi, sig, yq):
+    """Per query, the highest root among its candidates ``(qq, rows)`` (by query, z bound down).
 
     Candidates are looked at in two rounds — each query's first, then all the rest at once,
-    only those whose z bound lies above the root the query has found: most queries are
-    answered by their first candidate.
+    only those whose z bound ``z_hi(c)`` (a function of candidate indices) lies above the root
+    the query has found: most queries are answered by their first candidate.
 
     Returns
     -------
@@ -322,29 +322,43 @@ def _top_roots(flat_y, flat_z, qq, rows, zb, sig, yq):
         The cubics in u of y and z at the query's S there (ascending powers).
     """
     nq = sig.size
-    best_z, best_u, best_row = np.full(nq, -np.inf), np.full(nq, np.nan), np.full(nq, -1)
+    best_u, best_row = np.full(nq, np.nan), np.full(nq, -1)
     Py, Pz = np.zeros((nq, 4)), np.zeros((nq, 4))
     heads = np.r_[0, np.flatnonzero(qq[1:] != qq[:-1]) + 1]
-    rank = np.arange(qq.size) - np.repeat(heads, np.diff(np.r_[heads, qq.size]))
-    for r in range(2):                                        # the first, then all the rest at once
-        cand = np.flatnonzero(rank >= 1 if r == 1 else rank == 0)
-        cand = cand[zb[cand] > best_z[qq[cand]]]
-        if cand.size == 0:
-            continue
+    rest = np.ones(qq.size, dtype=bool)
+    rest[heads] = False
+    best_z = None
+    for cand in (heads, np.flatnonzero(rest)):                # the first of each query, then all the rest
+        if best_z is not None:
+            if cand.size == 0:
+                break
+            cand = cand[z_hi(cand) > best_z[qq[cand]]]
+            if cand.size == 0:
+                break
         qc, s_ = qq[cand], sig[qq[cand]]
         poly = _at_S(np.take(flat_y, rows[cand], axis=0), s_)    # (nc, 4) in u
         poly[:, 0] -= yq[qc]
         k, u = _roots(poly)                                   # every root, of candidate k
-        if k.size == 0:
-            continue
         pz = _at_S(np.take(flat_z, rows[cand[k]], axis=0), s_[k])
-        z = horner(_in_u(pz), u)
-        top = _highest(qc[k], z, nq)                          # each query's highest root of the round
-        top = top[z[top] > best_z[qc[k[top]]]]
-        qt = qc[k[top]]
-        best_z[qt], best_u[qt], best_row[qt] = z[top], u[top], rows[cand[k[top]]]
+        q = qc[k]
+        several = k.size > 1 and np.any(k[1:] == k[:-1])      # a cubic with more than one root
+        if best_z is None and not several:                    # the first round: one root per query
+            top = np.arange(k.size)
+        else:
+            z = horner(_in_u(pz), u)
+            top = _highest(q, z, nq)                          # each query's highest root of the round
+            if best_z is not None:
+                top = top[z[top] > best_z[q[top]]]
+        qt = q[top]
+        best_u[qt], best_row[qt] = u[top], rows[cand[k[top]]]
         Py[qt], Pz[qt] = poly[k[top]], pz[top]
-        Py[qt, 0] += yq[qt]                                   # y's own cubic, not y − y_q
+        if best_z is None:                                    # the z found, where more candidates wait
+            best_z = np.full(nq, -np.inf)
+            waiting = np.zeros(nq, dtype=bool)
+            waiting[qq[rest]] = True
+            found = np.flatnonzero(waiting & (best_row >= 0))
+            best_z[found] = horner(_in_u(Pz[found]), best_u[found])
+    Py[:, 0] += yq                                            # y's own cubic, not y − y_q
     return best_row, best_u, Py, Pz
 
 
