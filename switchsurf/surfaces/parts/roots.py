@@ -200,13 +200,15 @@ def height_index(patch, width=1e-3, n_sub=N_SUB):
                            width, y_poly, z_poly, n_sub)
     y0 = float(np.min(lo[fin]))
     nb = int(np.floor((np.max(hi[fin]) - y0) / width)) + 1
-    ii, jj = np.nonzero(fin)                                   # ordered by sub-piece, then v
+    ii, jj = np.nonzero(fin)
+    by_z = np.lexsort((-z_hi[ii, jj], ii))                    # by sub-piece, then highest z bound first
+    ii, jj = ii[by_z], jj[by_z]
     b0 = np.floor((lo[ii, jj] - y0) / width).astype(np.intp)
     span = np.floor((hi[ii, jj] - y0) / width).astype(np.intp) - b0 + 1
     rep = np.repeat(np.arange(ii.size), span)
     bins = b0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
     key = ii[rep] * nb + bins                                  # (sub-piece, bin) of every entry
-    order = np.lexsort((-z_hi[ii, jj][rep], key))              # within a bin: the highest z bound first
+    order = np.argsort(key, kind="stable")                     # stable: the highest z bound stays first
     counts = np.bincount(key, minlength=R * nb).reshape(R, nb)
     start = np.zeros((R, nb + 1), dtype=np.intp)
     flat = np.concatenate([[0], np.cumsum(counts.ravel())])
