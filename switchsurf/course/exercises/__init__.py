@@ -26,12 +26,13 @@ from dataclasses import replace
 
 from ...errors import SwitchSurfError
 from . import chapter01
+from . import chapter06, chapter07, chapter08, chapter09
 from .base import Exercise, Verdict, not_answered
 
 __all__ = ["check", "exercises", "exercise", "Exercise", "Verdict"]
 
 #: The chapter modules, in order.
-CHAPTERS = (chapter01,)
+CHAPTERS = (chapter01, chapter06, chapter07, chapter08, chapter09)
 
 
 def exercises(chapter=None):
