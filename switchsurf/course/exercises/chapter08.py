@@ -1,7 +1,7 @@
 """Exercises of chapter 8, a real crossing: slices, parts and interruptions.
 
 On CONTACT's UK crossing around its nose (the notebook's ``uk`` and
-``surf``) the student counts the resampling segments of every part from the
+``surf``) the student counts the resampled points of a coarser step from the
 features, applies the spacing rule that marks an interval of slice positions
 sparse, and finds the lateral parameter v* at which a height is taken — the
 first root of y(S, v) = y (harder). The data each task gives are the
@@ -14,12 +14,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from .base import Exercise, integers, is_unanswered, not_answered, number, wrong
+from .base import Exercise, integer, integers, is_unanswered, not_answered, number, wrong
 
 #: The slices file of the UK crossing around its nose, and its scale (mm in the file).
 SLICES = "uk_interrupt_v1.slcs"
-#: 8.1: the resampling step Δs (m), CONTACT's default.
-STEP = 0.5e-3
+#: 8.1: a coarser resampling step Δs (m) than CONTACT's default 0.5 mm.
+STEP = 0.8e-3
 #: 8.2: slice positions (m) of a measured crossing, to test for sparse intervals.
 POSITIONS = (0.0, 3.0, 3.2, 3.5, 3.9, 8.4, 8.5, 8.6, 8.65, 8.7, 10.9, 11.2, 11.5, 13.9)
 #: 8.2: the spacing ratio above which an interval is sparse.
@@ -45,8 +45,10 @@ def crossing():
 
 
 @lru_cache(maxsize=None)
-def _segments():
-    return tuple(int(n) for n in crossing().nseg)
+def _points():
+    from ...surfaces.parts.build import resample
+
+    return resample(crossing().slices, STEP).n_points
 
 
 @lru_cache(maxsize=None)
@@ -63,12 +65,16 @@ def _v_star():
     return float(surf.v_start[int(part)] + float(t) * surf.nseg[int(part)])
 
 
-def _judge_segments(answer):
-    if not is_unanswered(answer) and np.ndim(answer) == 1 and len(answer) != len(_segments()):
-        return wrong("8.1", f"there is one count per part: {len(_segments())} parts")
-    return integers("8.1", answer, _segments(), what="a list of whole numbers, one per part",
-                    hint="the length of part p is the largest F[k, p + 1] − F[k, p] over the slices where it "
-                         "is present (np.nanmax skips the absent ones); its count ⌈L_p/Δs − 1e-9⌉")
+def _judge_points(answer):
+    n = _points()
+    return integer("8.1", answer, n, what="a whole number of points",
+                   hint="the length L_p of part p is the largest F[k, p + 1] − F[k, p] over the slices where "
+                        "it is present (np.nanmax skips the absent ones); n_p = ⌈L_p/Δs − 1e-9⌉ with the new "
+                        "Δs, and N = 1 + Σ n_p",
+                   mistakes=((n - 1, "consecutive parts share their end point, and the first point counts "
+                                     "too: N = 1 + Σ n_p"),
+                             (int(crossing().n_points), "that is the count at the default step of 0.5 mm; the "
+                                                        "task asks for Δs = 0.8 mm")))
 
 
 def _judge_sparse(answer):
@@ -96,9 +102,9 @@ def _judge_v_star(answer):
 
 
 EXERCISES = (
-    Exercise("8.1", "How many points per part", "From the features of the UK crossing's slices, count the "
-             "resampling segments n_p = ⌈L_p/Δs − 1e-9⌉ of every part (Δs = 0.5 mm).", _judge_segments,
-             "the exact counts"),
+    Exercise("8.1", "How many points at a coarser step", "From the features of the UK crossing's slices, "
+             "count the resampled points N = 1 + Σ n_p, n_p = ⌈L_p/Δs − 1e-9⌉, for a step Δs = 0.8 mm.",
+             _judge_points, "the exact count"),
     Exercise("8.2", "Which intervals are sparse", "For a given list of slice positions, find every interval "
              "more than 10 times as long as a neighbouring interval.", _judge_sparse, "the exact indices"),
     Exercise("8.3", "The first root", "Find the lateral parameter v* at which the UK crossing's height at "
