@@ -61,8 +61,8 @@ def differences(surf, seg, t, S, h):
 
 def upward_normal(r_t, r_S):
     n = np.cross(r_t, r_S)
-    n = n / np.linalg.norm(n)
-    return n if n[2] > 0 else -n
+    n = n / np.linalg.norm(n, axis=-1, keepdims=True)
+    return n * np.sign(n[..., 2:3])
 
 
 def breakpoint_excursion(surf, n=1201):
@@ -80,6 +80,10 @@ def truths(surface, demo, crossing, switch_wheel):
     r_t, r_S, r_tt, r_tS, r_SS = differences(surface, 0, 0.5, 15.0, 1e-4)
     n = upward_normal(r_t, r_S)
     a, b = surface.normal(0, 1.0, 10.0), surface.normal(1, 0.0, 10.0)
+    # 6.2: the normals by differences too, every 0.5 mm, and the largest angle
+    S6 = np.linspace(24.0, 24.8, 1601)
+    n1, n2 = (upward_normal(*differences(surface, j, t, S6, 1e-5)[:2]) for j, t in ((0, 1.0 - 1e-5), (1, 1e-5)))
+    largest = S6[np.argmax(np.arccos(np.clip(np.einsum("ij,ij->i", n1, n2), -1, 1)))]
     # 6.3: the segment whose ends straddle y = 0, then brentq
     ends = [surface.local_point(j, np.array([0.0, 1.0]), 15.0)[:, 0] for j in range(surface.n_segments)]
     j = next(j for j, e in enumerate(ends) if e.min() <= 0.0 <= e.max())
@@ -124,7 +128,7 @@ def truths(surface, demo, crossing, switch_wheel):
     while hi - lo > 1e-5:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ss.first_touch(switch, wheel, mid, 0.003).contacts[0].y < 0 else (lo, mid)
-    return {"6.1": n, "6.2": math.atan2(np.linalg.norm(np.cross(a, b)), a @ b), "6.3": (j, t),
+    return {"6.1": math.atan2(np.linalg.norm(np.cross(a, b)), a @ b), "6.2": largest, "6.3": (j, t),
             "7.1": breakpoint_excursion(surface), "7.3": kappa, "7.4": y_arc,
             "7.2": {k for k in chapter07.LONGITUDINAL_KINDS
                     if breakpoint_excursion(ss.SwitchSurface(track.right, sections, longitudinal=k), 601) <= 1e-7},
@@ -134,7 +138,7 @@ def truths(surface, demo, crossing, switch_wheel):
 
 KEYS = ["6.1", "6.2", "6.3", "7.1", "7.2", "7.3", "7.4", "8.1", "8.2", "8.3", "9.1", "9.2", "9.3"]
 #: Absolute tolerances of the numeric answers, as the tasks state them.
-TOL = {"6.1": 1e-6, "6.2": 1e-6, "7.1": 1e-6, "7.3": 0.01, "7.4": 1e-6, "8.3": 1e-6, "9.1": 1e-6, "9.2": 1e-6,
+TOL = {"6.1": 1e-6, "6.2": 0.01, "7.1": 1e-6, "7.3": 0.01, "7.4": 1e-6, "8.3": 1e-6, "9.1": 1e-6, "9.2": 1e-6,
        "9.3": 1e-3}
 
 
@@ -155,7 +159,7 @@ def test_the_right_answer_passes(key, truths):
 
 def test_the_solutions_ways_pass_too(truths):
     """Answers in the other forms a student may give them: lists, tuples, numpy scalars, sets."""
-    assert check("6.1", list(truths["6.1"]))
+    assert check("6.1", np.float64(truths["6.1"])) and check("6.2", np.array(truths["6.2"]))
     assert check("6.3", [np.int64(truths["6.3"][0]), np.float64(truths["6.3"][1])])
     assert check("7.2", sorted(truths["7.2"])) and check("7.2", tuple(s.upper() for s in truths["7.2"]))
     assert check("8.1", float(truths["8.1"])) and check("8.1", np.int32(truths["8.1"]))
@@ -164,11 +168,11 @@ def test_the_solutions_ways_pass_too(truths):
 
 
 def test_independent_truths_agree_with_the_modules_well_within_tolerance(truths):
-    assert np.abs(truths["6.1"] - np.asarray(chapter06._normal())).max() < 1e-8
+    assert abs(truths["6.2"] - chapter06._largest_crease()) < 1e-3
     assert abs(truths["7.3"] - max(chapter07._curvatures(), key=abs)) < 1e-4
     assert abs(truths["9.3"] - chapter09._transfer()) < 1e-4
-    for key in ("6.2", "7.1", "7.4", "8.3", "9.1", "9.2"):
-        fn = {"6.2": chapter06._crease, "7.1": chapter07._overshoot, "7.4": lambda: chapter07._arc_y()[0],
+    for key in ("6.1", "7.1", "7.4", "8.3", "9.1", "9.2"):
+        fn = {"6.1": chapter06._crease, "7.1": chapter07._overshoot, "7.4": lambda: chapter07._arc_y()[0],
               "8.3": chapter08._v_star, "9.1": chapter09._lift,
               "9.2": lambda: chapter09._radii()[1] - chapter09._radii()[0]}[key]
         assert abs(truths[key] - fn()) < TOL[key] / 10, key
@@ -218,8 +222,6 @@ def test_wrong_types_shapes_none_nan_and_the_stub_fail_without_raising(key, trut
            1j, np.array([np.nan, 1.0, 2.0])]
     if np.ndim(right) == 0 and not isinstance(right, (set, list, tuple)):
         bad += [np.array([right, right]), [right], (right, right), str(right)]
-    elif isinstance(right, np.ndarray):
-        bad += [right[:2], np.r_[right, 0.0], right.reshape(3, 1), list(right) + [1.0], str(list(right))]
     for w in bad:
         verdict = check(key, w)
         assert not verdict and verdict.answered, (key, w)
@@ -260,11 +262,9 @@ def test_no_message_shows_the_expected_value(key, truths):
 
 
 def test_the_known_mistakes_get_their_own_hints(truths, surface):
-    n = truths["6.1"]
-    assert "flip" in check("6.1", -n).message
-    assert "unit vector" in check("6.1", 2 * n).message
-    assert "track frame" in check("6.1", surface.curve.frame(15.0).T @ n).message
-    assert "degrees" in check("6.2", np.degrees(truths["6.2"])).message
+    assert "degrees" in check("6.1", np.degrees(truths["6.1"])).message
+    assert "π minus" in check("6.1", np.pi - truths["6.1"]).message
+    assert "between the sections" in check("6.2", 26.0).message
     assert "millimetres" in check("7.1", 1000 * truths["7.1"]).message
     assert "sign" in check("7.3", -truths["7.3"]).message
     assert "along the track" in check("7.3", min(chapter07._curvatures(), key=abs)).message

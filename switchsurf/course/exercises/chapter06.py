@@ -1,10 +1,10 @@
 """Exercises of chapter 6, the switch surface (thesis ch. 3.4).
 
 On the demo switch's surface (the demo sections along the right rail, the
-notebook's ``surface``) the student computes a unit normal by finite
-differences of ``surface.point``, the crease angle between two segments at
-their join, and finds by a root finder where on the surface a lateral place
-lies — the lookup behind ``surface.height``. The data each task gives are the
+notebook's ``surface``) the student computes the crease angle between two
+segments at their join, finds where along the join it is largest, and finds
+by a root finder where on the surface a lateral place lies — the lookup
+behind ``surface.height``. The data each task gives are the
 constants below; the notebook's task cells quote them.
 """
 
@@ -14,12 +14,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from .base import Exercise, all_of, array, integer, is_unanswered, not_answered, number, wrong
+from .base import Exercise, all_of, integer, is_unanswered, not_answered, number, wrong
 
-#: 6.1: (segment, t, S in m) of the point whose normal is asked for.
-NORMAL_AT = (0, 0.5, 15.0)
-#: 6.2: S (m) of the crease asked for, on the join of segments I and II (between two sections).
+#: 6.1: S (m) of the crease asked for, on the join of segments I and II (between two sections).
 CREASE_S = 10.0
+#: 6.2: the stretch of S (m) between two sections where the largest crease of the join I|II is sought.
+CREASE_BETWEEN = (21.5, 26.0)
 #: 6.3: (S, y) in m of the lateral place to find on the surface.
 PLACE = (15.0, 0.0)
 
@@ -41,15 +41,38 @@ def demo_surface():
 
 
 @lru_cache(maxsize=None)
-def _normal():
-    return tuple(demo_surface().normal(*NORMAL_AT))
+def _crease():
+    return float(crease_angle(CREASE_S))
+
+
+def crease_angle(S):
+    """Angle (rad) between the normals of segments I and II on their join, at S.
+
+    Parameters
+    ----------
+    S : float or array_like
+        Track position(s) (m) on the demo surface.
+
+    Returns
+    -------
+    ndarray
+        The angle, of S's shape: arctan2(|a × b|, a·b) of the unit normals a
+        (segment I at t = 1) and b (segment II at t = 0).
+    """
+    surf = demo_surface()
+    a, b = surf.normal(0, 1.0, S), surf.normal(1, 0.0, S)
+    return np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), np.einsum("...i,...i", a, b))
 
 
 @lru_cache(maxsize=None)
-def _crease():
-    surf = demo_surface()
-    a, b = surf.normal(0, 1.0, CREASE_S), surf.normal(1, 0.0, CREASE_S)
-    return float(np.arctan2(np.linalg.norm(np.cross(a, b)), a @ b))
+def _largest_crease():
+    from scipy.optimize import minimize_scalar
+
+    S = np.linspace(*CREASE_BETWEEN, 451)
+    k = int(np.argmax(crease_angle(S)))
+    best = minimize_scalar(lambda v: -float(crease_angle(v)), bounds=(S[k - 1], S[k + 1]), method="bounded",
+                           options={"xatol": 1e-7})
+    return float(best.x)
 
 
 @lru_cache(maxsize=None)
@@ -58,40 +81,23 @@ def _place():
     return int(segment), float(t)
 
 
-def _judge_normal(answer):
-    n = np.asarray(_normal())
-    if not is_unanswered(answer):
-        values = np.asarray(answer, dtype=float) if _is_real_vector(answer) else None
-        if values is not None and values.shape == (3,) and abs(np.linalg.norm(values) - 1.0) > 1e-3:
-            return wrong("6.1", "the normal asked for is a unit vector: divide r_t × r_S by its length")
-    frame = demo_surface().curve.frame(NORMAL_AT[2])
-    return array("6.1", answer, n, 1e-6, what="a unit vector (x, y, z), global",
-                 hint="take central differences of surface.point in t and in S (steps of about 1e-5), "
-                      "then the cross product of the two tangents, normalised",
-                 mistakes=((-n, "that normal points into the rail: flip its sign so that it points out of "
-                                "the material (upwards on the running surface)"),
-                           (frame.T @ n, "that is the normal in the track frame (Aᵀn); the task asks for it "
-                                         "in the global frame, as surface.point gives points")))
-
-
-def _is_real_vector(answer):
-    """Whether numpy reads ``answer`` as real numbers (the helpers judge every other case)."""
-    if isinstance(answer, (str, bytes, bool, dict, set)) or answer is None:
-        return False
-    try:
-        return np.asarray(answer).dtype.kind in "iuf"
-    except (TypeError, ValueError):
-        return False
-
-
 def _judge_crease(answer):
     angle = _crease()
-    return number("6.2", answer, angle, 1e-6, unit="rad", what="one angle",
+    return number("6.1", answer, angle, 1e-6, unit="rad", what="one angle",
                   hint="the angle between the unit normals of segment I at t = 1 and segment II at t = 0, "
                        "both at the S given: arccos of their dot product (or arctan2 of |a × b| and a·b)",
                   mistakes=((np.degrees(angle), "the angle is wanted in radians, not degrees"),
                             (np.pi - angle, "that is π minus the crease: both normals must point out of the "
                                             "material before you compare them")))
+
+
+def _judge_largest(answer):
+    lo, hi = CREASE_BETWEEN
+    return number("6.2", answer, _largest_crease(), 0.01, unit="m", what="one track position S",
+                  hint=f"sample the crease of 6.1 finely (every few mm) over S from {lo:g} to {hi:g} m and take the "
+                       "S of the largest; np.argmax gives its index",
+                  mistakes=((lo, "at a section the crease vanishes: the largest lies between the sections"),
+                            (hi, "at a section the crease vanishes: the largest lies between the sections")))
 
 
 def _judge_place(answer):
@@ -112,11 +118,10 @@ def _judge_place(answer):
 
 
 EXERCISES = (
-    Exercise("6.1", "A normal by finite differences", "Compute the unit normal of segment I at t = 0.5, "
-             "S = 15 m from central differences of surface.point (r_t × r_S, normalised, pointing out of "
-             "the rail).", _judge_normal, "1e-6 in every component"),
-    Exercise("6.2", "A crease between two segments", "Compute the angle between the normals of segments I "
+    Exercise("6.1", "A crease between two segments", "Compute the angle between the normals of segments I "
              "and II on their join at S = 10 m, between two sections.", _judge_crease, "1e-6 rad"),
+    Exercise("6.2", "Where the crease is largest", "Find the S between the sections at 21.5 and 26 m where "
+             "the crease on the join of segments I and II is largest.", _judge_largest, "1 cm"),
     Exercise("6.3", "Where a lateral place lies", "Find the segment and the t at which the surface passes "
              "through y = 0 at S = 15 m, by a root finder on surface.local_point (the lookup behind "
              "surface.height).", _judge_place, "t to 1e-6, the segment exactly"),
