@@ -298,3 +298,24 @@ def test_each_notebook_ends_with_its_exercises_and_its_solutions_assert_them(cha
         REPO / "notebooks" / "solutions" / f"{NOTEBOOKS[chapter]}-solutions.ipynb") if c["cell_type"] == "code")
     for key in keys:
         assert f'verdict = ss.course.check("{key}", answer)\nassert verdict' in solution
+
+
+def test_the_teachers_page_lists_every_exercise():
+    """docs/course/teacher.md builds its tables with exercise_table(N) for every chapter; they hold every key."""
+    from switchsurf.course.exercises.catalogue import exercise_table
+
+    page = (REPO / "docs" / "course" / "teacher.md").read_text(encoding="utf-8")
+    assert page.startswith("---\nfile_format: mystnb\n")          # myst-nb runs its cells when the site is built
+    assert "render_markdown_format: gfm" in page                  # so that the tables are tables
+    chapters = sorted({ex.chapter for ex in exercises()})
+    for n in range(1, 11):
+        assert f"exercise_table({n})" in page, n
+    for n in chapters:
+        table = exercise_table(n).splitlines()
+        assert len(table) == 2 + len(exercises(n))
+        for row, ex in zip(table[2:], exercises(n)):
+            assert row.startswith(f"| **{ex.key}** ") and row.count(" | ") == 2
+            assert ex.tolerance in row and (("*(harder)*" in row) == ex.harder)
+    every = exercise_table()
+    assert all(f"**{ex.key}**" in every for ex in exercises())
+    assert exercise_table(99) == ""
