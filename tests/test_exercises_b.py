@@ -18,7 +18,7 @@ import pytest
 from scipy import integrate, interpolate, optimize
 
 import switchsurf as ss
-from switchsurf.course.exercises import chapter06, chapter07, chapter08, chapter09, check, exercises
+from switchsurf.course.exercises import chapter06, chapter07, chapter08, chapter09, chapter10, check, exercises
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = {6: "06-switch-surface", 7: "07-spline-choices", 8: "08-real-crossing", 9: "09-wheel-on-the-switch"}
@@ -128,7 +128,15 @@ def truths(surface, demo, crossing, switch_wheel):
     while hi - lo > 1e-5:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ss.first_touch(switch, wheel, mid, 0.003).contacts[0].y < 0 else (lo, mid)
-    return {"6.1": math.atan2(np.linalg.norm(np.cross(a, b)), a @ b), "6.2": largest, "6.3": (j, t),
+    # 10: the continuous Δr's harmonic integral by quadrature, λ(A) = 0.1 by its own root finder
+    def lam(A):
+        dr = lambda tau: chapter10.rolling_radius_difference(A * math.sin(tau)) * math.sin(tau)  # noqa: E731
+        return integrate.quad(dr, 0.0, 2 * math.pi, points=[math.pi / 2, math.pi, 1.5 * math.pi],
+                              epsabs=1e-15, limit=200)[0] / math.pi / (2 * A)
+    lam6 = lam(0.006)
+    A10 = optimize.brentq(lambda A: lam(A) - 0.1, 0.0055, 0.0095, xtol=1e-12)
+    return {"10.1": lam6, "10.2": 2 * math.pi * math.sqrt(0.75 * 0.46 / lam6), "10.3": A10,
+            "6.1": math.atan2(np.linalg.norm(np.cross(a, b)), a @ b), "6.2": largest, "6.3": (j, t),
             "7.1": breakpoint_excursion(surface), "7.3": kappa, "7.4": y_arc,
             "7.2": {k for k in chapter07.LONGITUDINAL_KINDS
                     if breakpoint_excursion(ss.SwitchSurface(track.right, sections, longitudinal=k), 601) <= 1e-7},
@@ -136,19 +144,20 @@ def truths(surface, demo, crossing, switch_wheel):
             "9.2": radius[blade] - radius[stock], "9.3": 0.5 * (lo + hi)}
 
 
-KEYS = ["6.1", "6.2", "6.3", "7.1", "7.2", "7.3", "7.4", "8.1", "8.2", "8.3", "9.1", "9.2", "9.3"]
+KEYS = ["6.1", "6.2", "6.3", "7.1", "7.2", "7.3", "7.4", "8.1", "8.2", "8.3", "9.1", "9.2", "9.3",
+        "10.1", "10.2", "10.3"]
 #: Absolute tolerances of the numeric answers, as the tasks state them.
 TOL = {"6.1": 1e-6, "6.2": 0.01, "7.1": 1e-6, "7.3": 0.01, "7.4": 1e-6, "8.3": 1e-6, "9.1": 1e-6, "9.2": 1e-6,
-       "9.3": 1e-3}
+       "9.3": 1e-3, "10.1": 1e-4, "10.2": 0.01, "10.3": 1e-5}
 
 
-def test_chapters_6_to_9_have_their_exercises():
-    for n in (6, 7, 8, 9):
+def test_chapters_6_to_10_have_their_exercises():
+    for n in (6, 7, 8, 9, 10):
         keys = [ex.key for ex in exercises(n)]
         assert len(keys) >= 2 and keys == [k for k in KEYS if k.startswith(f"{n}.")]
         for ex in exercises(n):
             assert ex.title and ex.task and ex.tolerance
-    assert {ex.key for ex in exercises() if ex.harder} >= {"7.3", "8.3", "9.3"}
+    assert {ex.key for ex in exercises() if ex.harder} >= {"7.3", "8.3", "9.3", "10.3"}
 
 
 @pytest.mark.parametrize("key", KEYS)
@@ -176,6 +185,24 @@ def test_independent_truths_agree_with_the_modules_well_within_tolerance(truths)
               "8.3": chapter08._v_star, "9.1": chapter09._lift,
               "9.2": lambda: chapter09._radii()[1] - chapter09._radii()[0]}[key]
         assert abs(truths[key] - fn()) < TOL[key] / 10, key
+    assert abs(truths["10.1"] - chapter10.conicity(0.006)) < 1e-10             # the closed form, to quadrature
+    assert abs(truths["10.3"] - chapter10._amplitude()) < 1e-9
+
+
+def test_the_sampled_conicity_is_within_tolerance_of_the_closed_form(truths):
+    """What a student computes from the samples (and ss.equivalent_conicity, where it is) passes 10.1 and 10.3."""
+    y, dr = chapter10.samples()
+    tau = np.linspace(0.0, 2 * np.pi, 4096, endpoint=False)
+
+    def sampled(A):
+        return 2 * np.mean(np.interp(A * np.sin(tau), y, dr) * np.sin(tau)) / (2 * A)
+
+    assert abs(sampled(0.006) - truths["10.1"]) < 0.2 * TOL["10.1"]
+    assert check("10.1", sampled(0.006))
+    assert check("10.3", optimize.brentq(lambda A: sampled(A) - 0.1, 0.0051, 0.0099, xtol=1e-10))
+    if not hasattr(ss, "equivalent_conicity"):
+        pytest.skip("ss.equivalent_conicity is not in this tree (the wheelset branch adds it)")
+    assert abs(float(ss.equivalent_conicity(y, dr, 0.006)) - truths["10.1"]) < 0.2 * TOL["10.1"]
 
 
 def beyond(key, right):
@@ -274,6 +301,10 @@ def test_the_known_mistakes_get_their_own_hints(truths, surface):
     assert "next" in check("8.2", [i for i in truths["8.2"] if i > 0]).message
     assert "sign" in check("9.1", -truths["9.1"]).message
     assert "blade minus" in check("9.2", -truths["9.2"]).message
+    assert "tread's conicity alone" in check("10.1", 0.05).message
+    assert "twice" in check("10.1", 2 * truths["10.1"]).message
+    assert "tread's cone" in check("10.2", 2 * math.pi * math.sqrt(0.75 * 0.46 / 0.05)).message
+    assert "millimetres" in check("10.3", 1000 * truths["10.3"]).message
 
 
 def cells(path):
@@ -296,6 +327,27 @@ def test_each_notebook_ends_with_its_exercises_and_its_solutions_assert_them(cha
         assert "".join(call["source"]) == f'ss.course.check("{key}", answer)' and not call["outputs"]
     solution = "\n".join("".join(c["source"]) for c in cells(
         REPO / "notebooks" / "solutions" / f"{NOTEBOOKS[chapter]}-solutions.ipynb") if c["cell_type"] == "code")
+    for key in keys:
+        assert f'verdict = ss.course.check("{key}", answer)\nassert verdict' in solution
+
+
+def test_chapter_10s_cells_wait_for_its_notebook_and_its_solutions_assert_them():
+    """Notebook 10 is written elsewhere; its exercise cells are kept beside its solutions until it is here."""
+    notebook = REPO / "notebooks" / "10-wheelset.ipynb"
+    keys = [ex.key for ex in exercises(10)]
+    path = REPO / "notebooks" / "solutions" / "10-exercise-cells.json"
+    tail = json.loads(path.read_text(encoding="utf-8"))
+    if notebook.exists() and any("".join(c["source"]).startswith("## Exercises") for c in cells(notebook)):
+        nb = cells(notebook)
+        tail = nb[next(i for i, c in enumerate(nb) if "".join(c["source"]).startswith("## Exercises")):]
+    assert "".join(tail[0]["source"]).startswith("## Exercises") and len(tail) == 1 + 3 * len(keys)
+    for k, key in enumerate(keys):
+        task, stub, call = tail[1 + 3 * k: 4 + 3 * k]
+        assert "".join(task["source"]).startswith(f"### {key} ·") and "Right within" in "".join(task["source"])
+        assert "".join(stub["source"]).startswith("answer = ...")
+        assert "".join(call["source"]) == f'ss.course.check("{key}", answer)'
+    solution = "\n".join("".join(c["source"]) for c in cells(
+        REPO / "notebooks" / "solutions" / "10-wheelset-solutions.ipynb") if c["cell_type"] == "code")
     for key in keys:
         assert f'verdict = ss.course.check("{key}", answer)\nassert verdict' in solution
 

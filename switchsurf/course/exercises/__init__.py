@@ -26,13 +26,14 @@ from dataclasses import replace
 
 from ...errors import SwitchSurfError
 from . import chapter01, chapter02, chapter03, chapter04, chapter05
-from . import chapter06, chapter07, chapter08, chapter09
+from . import chapter06, chapter07, chapter08, chapter09, chapter10
 from .base import Exercise, Verdict, not_answered
 
 __all__ = ["check", "exercises", "exercise", "Exercise", "Verdict"]
 
 #: The chapter modules, in order.
-CHAPTERS = (chapter01, chapter02, chapter03, chapter04, chapter05, chapter06, chapter07, chapter08, chapter09)
+CHAPTERS = (chapter01, chapter02, chapter03, chapter04, chapter05, chapter06, chapter07, chapter08, chapter09,
+            chapter10)
 
 
 def exercises(chapter=None):
