@@ -31,7 +31,8 @@ from switchsurf.course.exercises import base, chapter01, chapter02, chapter03, c
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = REPO / "notebooks"
-EXERCISES = course_exercises.exercises()
+#: Chapters 1–5; those of chapters 6–10 are held to the same in tests/test_exercises_b.py.
+EXERCISES = tuple(ex for ex in course_exercises.exercises() if ex.chapter <= 5)
 KEYS = [ex.key for ex in EXERCISES]
 
 

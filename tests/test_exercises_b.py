@@ -245,16 +245,18 @@ def test_wrong_counts_sets_and_pairs_fail(truths):
 @pytest.mark.parametrize("key", KEYS)
 def test_wrong_types_shapes_none_nan_and_the_stub_fail_without_raising(key, truths):
     right = truths[key]
-    bad = [None, "0.1", "", True, False, float("nan"), float("inf"), {"a": 1}, object(), [[1.0, 2.0], [3.0]],
-           1j, np.array([np.nan, 1.0, 2.0])]
+    bad = [None, "0.1", "", b"1", True, False, np.bool_(True), float("nan"), float("inf"), -np.inf, {"a": 1},
+           set(), [], object(), [[1.0, 2.0], [3.0]], 1j, np.array([np.nan, 1.0, 2.0]), np.array(["1.0"]),
+           np.full((7, 5), 0.1), np.zeros((0,)), lambda: 1.0, float]
     if np.ndim(right) == 0 and not isinstance(right, (set, list, tuple)):
         bad += [np.array([right, right]), [right], (right, right), str(right)]
     for w in bad:
         verdict = check(key, w)
         assert not verdict and verdict.answered, (key, w)
         assert verdict.message.startswith("not yet — ")
-    stub = check(key, ...)
-    assert not stub and not stub.answered and "not answered yet" in stub.message
+    for stub in (..., (..., ...), [1.0, ...]):
+        verdict = check(key, stub)
+        assert not verdict and not verdict.answered and "not answered yet" in verdict.message, (key, stub)
 
 
 def shown(value):
@@ -328,7 +330,7 @@ def test_each_notebook_ends_with_its_exercises_and_its_solutions_assert_them(cha
     solution = "\n".join("".join(c["source"]) for c in cells(
         REPO / "notebooks" / "solutions" / f"{NOTEBOOKS[chapter]}-solutions.ipynb") if c["cell_type"] == "code")
     for key in keys:
-        assert f'verdict = ss.course.check("{key}", answer)\nassert verdict' in solution
+        assert f'assert ss.course.check("{key}", answer)' in solution
 
 
 def test_chapter_10s_cells_wait_for_its_notebook_and_its_solutions_assert_them():
@@ -349,7 +351,7 @@ def test_chapter_10s_cells_wait_for_its_notebook_and_its_solutions_assert_them()
     solution = "\n".join("".join(c["source"]) for c in cells(
         REPO / "notebooks" / "solutions" / "10-wheelset-solutions.ipynb") if c["cell_type"] == "code")
     for key in keys:
-        assert f'verdict = ss.course.check("{key}", answer)\nassert verdict' in solution
+        assert f'assert ss.course.check("{key}", answer)' in solution
 
 
 def test_the_teachers_page_lists_every_exercise():
