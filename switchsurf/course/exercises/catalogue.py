@@ -1,7 +1,7 @@
 """The exercises listed for people: a Markdown table built from the exercises themselves.
 
 The teacher's page of the site (``docs/course/teacher.md``) shows this
-table, so the list there is always the list :func:`check` knows: a new
+table, so the list there is always the list ``switchsurf.course.check`` knows: a new
 exercise appears on the page without the page being edited.
 """
 

@@ -31,7 +31,7 @@ def demo_surface():
     Returns
     -------
     SwitchSurface
-        ``SwitchSurface(track.right, sections)`` of :func:`switchsurf.demo.load`.
+        ``SwitchSurface(track.right, sections)`` of ``switchsurf.demo.load()``.
     """
     from ...surfaces.thesis import SwitchSurface
     from ..demo import load

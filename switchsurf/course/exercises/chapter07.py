@@ -47,7 +47,7 @@ def breakpoint_excursion(longitudinal, samples=4001):
     ----------
     longitudinal : str
         The longitudinal spline kind of the demo surface (a name of
-        :data:`LONGITUDINAL_KINDS`).
+        ``LONGITUDINAL_KINDS``).
     samples : int
         Positions sampled in each interval between neighbouring sections,
         both ends included.

@@ -39,7 +39,7 @@ def switch_and_wheel():
     switch : SwitchSurface
         The demo sections along the right rail with the incoming and outgoing rails.
     wheel : WheelProfile
-        :data:`WHEEL`, read with :func:`switchsurf.read_wheel`.
+        ``WHEEL``, read with :func:`switchsurf.read_wheel`.
     """
     from ...contact.wheel import read_wheel
     from ...surfaces.thesis import SwitchSurface

@@ -29,8 +29,10 @@ FLANGE = 400.0
 SAMPLES = (-0.010, 0.010, 401)
 #: 10.1, 10.2: the amplitude A (m) of the oscillation.
 AMPLITUDE = 0.006
-#: 10.2: e, half the distance between the contact points (m), and r0, the nominal rolling radius (m).
-HALF_SPACING, NOMINAL_RADIUS = 0.75, 0.46
+#: 10.2: e, half the distance between the contact points (m).
+HALF_SPACING = 0.75
+#: 10.2: r0, the nominal rolling radius (m).
+NOMINAL_RADIUS = 0.46
 #: 10.3: the conicity whose amplitude is asked for (twice the tread's).
 TARGET = 0.1
 
@@ -60,7 +62,7 @@ def samples():
     y : ndarray, shape (401,)
         Lateral places, −10 .. 10 mm every 0.05 mm (m).
     delta_r : ndarray, shape (401,)
-        :func:`rolling_radius_difference` there (m).
+        ``rolling_radius_difference`` there (m).
     """
     y = np.linspace(*SAMPLES)
     return y, rolling_radius_difference(y)
@@ -107,7 +109,7 @@ def wavelength(lam):
     Returns
     -------
     float
-        L (m), with e = :data:`HALF_SPACING` and r0 = :data:`NOMINAL_RADIUS`.
+        L (m), with e = ``HALF_SPACING`` and r0 = ``NOMINAL_RADIUS``.
     """
     return 2.0 * math.pi * math.sqrt(HALF_SPACING * NOMINAL_RADIUS / lam)
 
