@@ -75,9 +75,9 @@ def _transfer():
     from ..analysis import contact_transfers, transfer_position
 
     switch, wheel = switch_and_wheel()
-    scan = contact_scan(switch, wheel, np.linspace(*ALONG, 270), SHIFT)
+    scan = contact_scan(switch, wheel, np.linspace(*ALONG, 90), SHIFT)         # 0.3 m apart
     onto_blade = [c for c in contact_transfers(scan, split=SPLIT) if c["from_y"] < SPLIT < c["to_y"]]
-    return float(transfer_position(switch, wheel, onto_blade[0]["between"], y=SHIFT, split=SPLIT)[0])
+    return float(transfer_position(switch, wheel, onto_blade[0]["between"], y=SHIFT, split=SPLIT, tol=1e-7)[0])
 
 
 def _judge_lift(answer):
