@@ -14,6 +14,9 @@ test with a screenshot and the tail of the JupyterLab log.
 
 import re
 import time
+import urllib.request
+
+import pytest
 
 from conftest import NOTEBOOK_LOAD_TIMEOUT, REPO, SCREENSHOTS, UPDATE_TIMEOUT
 from test_browser_lab import KERNEL_READY_TIMEOUT, Failure, wait_for_kernel
@@ -63,7 +66,22 @@ def answer_and_check(page, stub, check, source, shots, name):
     return output.first
 
 
-def test_lab_exercise_8_2_says_not_yet_then_right(page, lab_server, request):
+@pytest.fixture
+def own_session(lab_server):
+    """Shut down, after the test, the sessions and kernels it opened: the next JupyterLab test waits
+    for the one kernel of its own notebook."""
+    yield
+    for session in lab_server.api("sessions"):
+        req = urllib.request.Request(f"{lab_server.url}/api/sessions/{session['id']}?token={lab_server.token}",
+                                     method="DELETE")
+        urllib.request.urlopen(req, timeout=10).close()
+    deadline = time.monotonic() + KERNEL_READY_TIMEOUT
+    while lab_server.api("kernels") or lab_server.api("sessions"):
+        assert time.monotonic() < deadline, "the kernels of the exercise test did not shut down"
+        time.sleep(0.2)
+
+
+def test_lab_exercise_8_2_says_not_yet_then_right(page, lab_server, own_session, request):
     from playwright.sync_api import Error, expect
 
     assert (lab_server.root / NOTEBOOK).read_bytes() == (REPO / "notebooks" / NOTEBOOK).read_bytes()
