@@ -14,6 +14,10 @@ Files (native ``switchsurf-profiles`` format, right rail, y and z in mm):
   at the lateral place y = −5 mm where the sections continue it;
 - ``demo_outgoing.csv``: the blade alone at full height and width at
   S = 28 m, beyond the demo sections;
+- ``demo_left_rail.csv``: the plain left rail of the turnout, the mirror
+  image (y → −y) of the incoming stock rail, one section on the left rail
+  curve (``switchsurf.demo.rails`` sweeps it along that curve), so that on
+  the approach a centred wheelset stands symmetrically on the two rails;
 - ``demo_switch_breakpoints.csv`` (``switchsurf-breakpoints v1``): the
   noise-free breakpoints of every section of ``demo_switch.csv``, one row
   per breakpoint (``section,S,k,y,z,junction``, k = 0 … 3 in increasing y,
@@ -44,7 +48,11 @@ manufacturer's drawing; the values are illustrative and chosen to be typical.
   curved switch blade. It grows from 5.1 mm at S = 4 m to 71 mm at 26 m.
   The plan geometry of a turnout is not modelled (stock rail and blade both
   follow the rail curve here; only the cross-section changes), exactly as
-  the thesis's model needs it.
+  the thesis's model needs it. The rail curves themselves are placed by
+  ``scripts/make_demo_track.py`` by the gauge rule on the incoming stock
+  rail: its gauge face, 14 mm below its top, lies at y = +30.534 mm of
+  the right rail's frame, and the rail curves 2 × 748.034 mm apart put the
+  gauge faces of the two rails 1435 mm apart.
 - Height: the blade crown is lowered by D(S) = 6 mm·(1 − x/19 m)² below the
   stock rail crown for x < 19 m and is at full height beyond, where its head
   is about 50 mm wide; blades typically reach full height, and take over the
@@ -429,8 +437,13 @@ def _rounded(v):
     return np.array([float(f"{x / MM:.4f}e-3") + 0.0 for x in np.asarray(v, dtype=float)])
 
 
+def mirrored(section, label):
+    """The section's mirror image y → −y on the left rail curve (nodes in increasing y again)."""
+    return ProfileSection(section.S, -section.y[::-1] + 0.0, section.z[::-1], curve="left", label=label)
+
+
 def build(noise=0.0, seed=0):
-    """The three lists of sections (switch, incoming, outgoing)."""
+    """The three lists of sections (switch, incoming, outgoing), all on the right rail."""
     rng = np.random.default_rng(seed)
     sigma = noise * MM
 
@@ -474,7 +487,9 @@ def main(argv=None):
     units = {"S": "m", "y": "mm", "z": "mm"}
     for name, secs, what in (("demo_switch.csv", switch, "60E1 switch blade beside a 60E1 stock rail, 1:40"),
                              ("demo_incoming.csv", incoming, "incoming profile: the 60E1 stock rail alone, 1:40"),
-                             ("demo_outgoing.csv", outgoing, "outgoing profile: the blade at full height, 1:40")):
+                             ("demo_outgoing.csv", outgoing, "outgoing profile: the blade at full height, 1:40"),
+                             ("demo_left_rail.csv", [mirrored(incoming[0], 0)],
+                              "the plain left rail: the mirror image of the incoming stock rail, 60E1 1:40")):
         write_profiles(args.out / name, secs, units=units, comments=[what] + note)
     clean = switch if args.noise == 0 else build()[0]
     write_breakpoints(args.out / BREAKPOINTS, true_breakpoint_sets(clean), curve="right", units=units,

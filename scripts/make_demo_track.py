@@ -1,7 +1,9 @@
 """Generate switchsurf's demo turnout track, ``switchsurf/data/demo_track.csv``.
 
-Run ``python scripts/make_demo_track.py``; rerunning reproduces the file byte
-for byte (everything is computed from closed forms and fixed-order quadrature).
+Run ``python scripts/make_demo_track.py`` (after ``scripts/make_demo_switch.py``,
+whose incoming rail profile places the rails); rerunning reproduces the file
+byte for byte (everything is computed from closed forms, fixed-order
+quadrature and a root of the profile's cubic spline rounded to 0.1 µm).
 
 The centre line (arc length S from 0 to 30 m, a node every 0.5 m):
 
@@ -12,11 +14,13 @@ The centre line (arc length S from 0 to 30 m, a node every 0.5 m):
   nodes stay smooth;
 - 18–30 m circular curve, κ₀ = −1/300 1/m (negative: turning right).
 
-Cant rises along the transition to φ₀ = asin(100/1500)
-≈ 0.0667 rad: 100 mm of cant over the 1500 mm between rail centres, a
-common value for a 300 m curve at moderate speed (equilibrium cant for
-80 km/h would be about 250 mm). For a right-hand curve the left (outer) rail
-is raised, which is a positive rotation φ about the direction of travel.
+Cant rises along the transition to φ₀ = asin(100/1500) ≈ 0.0667 rad: 100 mm
+of cant over 1500 mm, the distance cant is stated over on standard-gauge
+track (about that between the running circles of a wheelset's wheels, 1.5 m
+apart; the rail curves here are 1.496 m apart), a common value for a 300 m
+curve at moderate speed (equilibrium cant for 80 km/h would be about
+250 mm). For a right-hand curve the left (outer) rail is raised, which is a
+positive rotation φ about the direction of travel.
 The cant ramp is the quintic c(u) = 10u³ − 15u⁴ + 6u⁵, smooth to the second
 derivative: the rails rise and fall by h·sin φ relative to the centre line,
 so a ramp with a jump in φ″ would put a kink in the rails' grade that no
@@ -24,11 +28,21 @@ spline through nodes 0.5 m apart follows to the diagnostics' tolerance.
 The grade is a constant 2 ‰ rising: θ = −atan(0.002) (θ > 0 tilts the x
 axis downwards in A = Rz(ψ)Ry(θ)Rx(φ)).
 
-Left and right rail curves are the centre line offset by ±h, h = 0.7175 m
-(half the standard gauge of 1435 mm), along the centre frame's y axis, i.e.
-in the canted plane. Each has its own arc length (computed by Gauss–Legendre
-quadrature), its own frame (x along the offset curve's tangent, y the centre
-frame's y made orthogonal to it, z = x × y) and its own Euler angles. The
+Left and right rail curves are the centre line offset by ±h along the centre
+frame's y axis, i.e. in the canted plane, h placing the rails by the gauge
+rule (EN 13848-1; CONTACT's ``find_gauge_meas_pt``): the gauge, measured
+14 mm below the top of each rail between the gauge faces, is the standard
+1435 mm. The rail profiles' origins are not their gauge faces: on the demo's
+incoming rail (``demo_incoming.csv``, the 60E1 stock rail inclined 1:40, its
+crown at y = −5 mm of the right rail's frame) the top is at y = −12.48 mm and
+the gauge face 14 mm below it at y = +30.5340 mm, so h = 0.7175 m + 30.5340 mm
+= 0.748034 m (:func:`half_spacing`; the left rail is that rail's mirror
+image, its gauge face at y = −30.5340 mm). Placed at ±0.7175 m instead, the
+profile origins 1435 mm apart, the gauge faces would be only 1.374 m apart
+and no wheelset would fit between them. Each rail curve has its own arc
+length (computed by Gauss–Legendre quadrature), its own frame (x along the
+offset curve's tangent, y the centre frame's y made orthogonal to it,
+z = x × y) and its own Euler angles. The
 nodes of all three curves sit at the same centre-line stations.
 """
 
@@ -46,8 +60,40 @@ S1, S2 = 6.0, 18.0               # transition start and end (m)
 KAPPA0 = -1.0 / 300.0            # curvature of the circular curve (1/m)
 PHI0 = float(np.arcsin(0.100 / 1.5))
 THETA = -float(np.arctan(0.002))
-HALF_GAUGE = 0.7175
+GAUGE, DEPTH = 1.435, 0.014     # EN 13848-1: gauge measured 14 mm below the top of each rail
 GAUSS = np.polynomial.legendre.leggauss(12)
+
+
+def gauge_point(profile, depth=DEPTH):
+    """(y, z) of a right rail's gauge point: its gauge face ``depth`` below its top (m).
+
+    The top is the highest point of the profile's spline z(y) (a root of its
+    derivative); the gauge side of a right rail is +y (towards the track
+    centre), where the face falls monotonically below the crown, so the
+    gauge point is the root of z(y) = top − depth there.
+    """
+    from scipy.optimize import brentq
+
+    pp = profile.pp
+    crit = pp.derivative().roots(extrapolate=False)
+    crit = np.concatenate([crit, [profile.y[0], profile.y[-1]]])
+    y_top = float(crit[np.argmax(profile(crit))])
+    level = float(profile(y_top)) - depth
+    y_gauge = brentq(lambda y: float(profile(y)) - level, y_top, float(profile.y[-1]), xtol=1e-14)
+    return y_gauge, level
+
+
+def half_spacing(gauge=GAUGE, depth=DEPTH):
+    """Half the lateral distance between the rail curves (m), 0.1 µm rounded: the gauge rule.
+
+    The right rail is the demo's incoming profile, the left its mirror image,
+    so the gauge faces lie at ∓(h − y_g) from the centre line, y_g the right
+    rail's gauge point (:func:`gauge_point`): h = gauge/2 + y_g.
+    """
+    from switchsurf.course.demo import load_end_profiles
+
+    y_gauge, _ = gauge_point(load_end_profiles()[0], depth)
+    return round(gauge / 2 + y_gauge, 7)
 
 
 def ramp(S, nu=0):
@@ -135,7 +181,8 @@ def build():
     theta_c = a[:, 1]
     curves = {"center": dict(S=S, CH=heading(S, 1) / np.cos(theta_c), X=R[:, 0], Y=R[:, 1], Z=R[:, 2],
                              phi=a[:, 0], theta=a[:, 1], psi=a[:, 2])}
-    for name, offset in (("left", HALF_GAUGE), ("right", -HALF_GAUGE)):
+    half = half_spacing()
+    for name, offset in (("left", half), ("right", -half)):
         P = R + offset * A[:, :, 1]
         speed = lambda s, o=offset: np.linalg.norm(rail_derivative(s, o), axis=-1)  # noqa: E731
         sigma = np.zeros(S.size)
@@ -166,12 +213,14 @@ def main(out=OUT):
     from switchsurf.track import Track, TrackCurve
 
     c = build()
+    half = half_spacing()
     track = Track(**{n: TrackCurve(**v, name=n) for n, v in c.items()})
     write_track(out, track, comments=[
         "switchsurf demo turnout track, generated by scripts/make_demo_track.py (do not edit)",
         "centre: 6 m straight, 12 m Bloss transition to R = 300 m right-hand, 12 m circular;",
         "cant to asin(100/1500) rad along the transition (quintic ramp); grade 2 per mille rising;",
-        "left/right rails offset by +/-0.7175 m (half of 1435 mm gauge) along the centre frame's y axis",
+        f"left/right rails offset by +/-{half:.7f} m along the centre frame's y axis: gauge 1435 mm measured",
+        "14 mm below the top of the rails (demo_incoming.csv and its mirror image) between the gauge faces",
     ])
     return out
 

@@ -76,7 +76,7 @@ def test_at_and_beyond_the_end_profiles_the_surface_is_the_plain_rail(demo, thes
     """Thesis mode: height = the profile's z(y) to 1e-9 m. Parts mode resamples every slice at
     0.5 mm and resplines it in v: it reproduces the profile's data within 5 µm."""
     _, _, incoming, outgoing = demo
-    for prof, positions in ((incoming, (0.0, 1.0, incoming.S)), (outgoing, (outgoing.S, 29.0, 29.957))):
+    for prof, positions in ((incoming, (0.0, 1.0, incoming.S)), (outgoing, (outgoing.S, 29.0, 29.955))):
         y = np.linspace(prof.y[0], prof.y[-1], 1501)[1:-1]
         for S in positions:
             z = thesis.height(S, y)

@@ -15,7 +15,8 @@ from switchsurf import check_segment_counts, rail_head, read_profiles
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DATA = ROOT / "switchsurf" / "data"
-FILES = ("demo_switch.csv", "demo_incoming.csv", "demo_outgoing.csv", "demo_switch_breakpoints.csv")
+FILES = ("demo_switch.csv", "demo_incoming.csv", "demo_outgoing.csv", "demo_switch_breakpoints.csv",
+         "demo_left_rail.csv")
 PROBE_RADIUS = 3e-3            # the generator's stated probe radius (m)
 
 
@@ -103,12 +104,24 @@ def test_incoming_and_outgoing_are_single_60e1_heads():
     y, z = rail_head("60E1", 1 / 40, "right", spacing=0.5e-3)
     # the incoming stock rail sits where the first sections put it (5 mm to the
     # field side of the blade's gauge face), the outgoing blade at y = 0
-    for name, shift in zip(FILES[1:], (-5e-3, 0.0)):
+    for name, shift in zip(FILES[1:3], (-5e-3, 0.0)):
         (sec,) = read_profiles(DATA / name)
         sec = sec.replace(y=np.asarray(sec.y) - shift)
         assert sec.n_segments == 1 and list(sec.segment_signs) == [-1]
         np.testing.assert_allclose(sec.y, y, atol=0.051e-6)
         np.testing.assert_allclose(np.asarray(sec.z), z, atol=0.051e-6)
+
+
+def test_left_rail_is_the_mirror_image_of_the_incoming_rail():
+    # a left 60E1 head inclined 1:40 towards the track centre (now at -y), its crown at y = +5 mm
+    y, z = rail_head("60E1", 1 / 40, "left", spacing=0.5e-3)
+    (left,) = read_profiles(DATA / "demo_left_rail.csv")
+    (inc,) = read_profiles(DATA / "demo_incoming.csv")
+    assert left.curve == "left" and left.n_segments == 1
+    np.testing.assert_allclose(left.y, y + 5e-3, atol=0.051e-6)
+    np.testing.assert_allclose(np.asarray(left.z), z, atol=0.051e-6)
+    u = np.linspace(-0.03, 0.03, 61)
+    np.testing.assert_allclose(left(u), inc(-u), rtol=0, atol=1e-15)
 
 
 def test_optional_noise_is_seeded(tmp_path):
