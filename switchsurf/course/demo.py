@@ -13,8 +13,8 @@ import numpy as np
 
 from ..segments import segment_name
 
-__all__ = ["TOE", "load", "load_track", "load_sections", "load_end_profiles", "track_path", "switch_path",
-           "contact_path", "load_true_breakpoints",
+__all__ = ["TOE", "load", "load_track", "load_sections", "load_end_profiles", "load_left_rail", "track_path",
+           "switch_path", "contact_path", "load_true_breakpoints", "rails", "wheelset",
            "track_summary", "run"]
 
 
@@ -129,6 +129,109 @@ def load_end_profiles(spline="cubic"):
                  for n in ("demo_incoming.csv", "demo_outgoing.csv"))
 
 
+def load_left_rail(spline="cubic"):
+    """The demo turnout's plain left rail: the mirror image of the incoming right rail.
+
+    Parameters
+    ----------
+    spline : str, optional
+        Profile spline kind z(y), one of :data:`switchsurf.SPLINE_KINDS`
+        (default ``"cubic"``).
+
+    Returns
+    -------
+    ProfileSection
+        ``data/demo_left_rail.csv``: one section on the left rail curve, y
+        and z in m, the incoming profile's nodes with y → −y (its gauge face
+        at −y, towards the track centre).
+
+    Raises
+    ------
+    ProfileError
+        An unknown spline kind (the message names the file).
+    """
+    from ..io.profiles import read_profiles
+
+    return read_profiles(pathlib.Path(str(_data("demo_left_rail.csv"))), spline=spline)[0]
+
+
+def rails(spline="cubic", longitudinal="cubic"):
+    """The demo turnout's two rails, as a :class:`~switchsurf.RailPair` on the demo track.
+
+    Right: the complete switch (:func:`load_sections` on ``track.right``
+    joined to :func:`load_end_profiles`), as the demo's surfaces build it.
+    Left: a plain stock rail along ``track.left``, :func:`load_left_rail`
+    swept (two copies at the curve's ends, linear in S). On the approach
+    the two are mirror images, so a centred wheelset stands on them with
+    Δr = 0 and no roll. The rail curves are placed by the gauge rule
+    (``scripts/make_demo_track.py``): 1435 mm between the gauge faces 14 mm
+    below the top of the rails.
+
+    Parameters
+    ----------
+    spline : str, optional
+        Profile spline kind z(y) of every section, one of
+        :data:`switchsurf.SPLINE_KINDS` (default ``"cubic"``).
+    longitudinal : str, optional
+        The switch's spline in S through the section nodes (default
+        ``"cubic"``), one of :data:`switchsurf.SPLINE_KINDS`.
+
+    Returns
+    -------
+    RailPair
+        From :meth:`~switchsurf.RailPair.from_track`: S and the wheelset's
+        frame those of the track's centre curve.
+
+    Raises
+    ------
+    ProfileError, SurfaceError
+        An unknown spline kind.
+    """
+    from .. import RailPair
+    from ..surfaces.thesis import SwitchSurface
+
+    track, sections = load(spline)
+    incoming, outgoing = load_end_profiles(spline)
+    right = SwitchSurface(track.right, sections, longitudinal=longitudinal, incoming=incoming, outgoing=outgoing)
+    plain = load_left_rail(spline)
+    lo, hi = track.left.S_range
+    left = SwitchSurface(track.left, [plain.replace(S=lo), plain.replace(S=hi)], longitudinal="linear")
+    return RailPair.from_track(track, left, right)
+
+
+def wheelset(nominal_radius=0.46):
+    """The S1002 wheelset of CONTACT's Manchester benchmark: two ``MBench_S1002_v3.prw`` wheels.
+
+    Placed by their flange backs as CONTACT places them
+    (:meth:`~switchsurf.Wheelset.by_flange_back`, FBDIST 1360 mm, FBPOS
+    −70 mm: the flange back lies 70 mm from the profile origin towards the
+    track centre), so the profile origins are 1.5 m apart; the left wheel
+    is the right one's mirror image.
+
+    Parameters
+    ----------
+    nominal_radius : float, optional
+        Rolling radius at the profile origin, m (default 0.46, the
+        benchmark's).
+
+    Returns
+    -------
+    Wheelset
+        Its ``spacing`` 1.5 m.
+
+    Raises
+    ------
+    ProfileError
+        A nominal radius that is not a plausible length.
+    """
+    from .. import Wheelset
+    from ..contact import read_wheel
+
+    path = contact_path("MBench_S1002_v3.prw")
+    return Wheelset.by_flange_back(read_wheel(path, nominal_radius, side="left"),
+                                   read_wheel(path, nominal_radius, side="right"), distance=1.360, position=-0.070)
+
+
 def load_true_breakpoints():
     """{section id: :class:`~switchsurf.io.breakpoints.Breakpoints`}: the noise-free breakpoints
     of the demo sections, from the generator's closed-form geometry (the truth for segmentations).
@@ -195,8 +298,8 @@ def track_summary(track):
     """Key numbers of a track, as a dict of floats (SI units) and the diagnostics.
 
     Keys: ``length_<curve>`` (m), ``min_radius`` (m, centre line, from C_H),
-    ``max_cant`` (rad) and ``max_cant_mm`` (mm over 1500 mm between rail
-    centres), ``grade_permille`` (‰, mean rise per length), and
+    ``max_cant`` (rad) and ``max_cant_mm`` (mm over 1500 mm, the distance
+    cant is stated over on standard-gauge track), ``grade_permille`` (‰, mean rise per length), and
     ``diagnostics`` (dict curve -> TrackDiagnostics).
 
     Parameters
