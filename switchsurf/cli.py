@@ -1,4 +1,4 @@
-"""Command line: ``switchsurf demo``, ``build``, ``build-slices`` and ``contact``.
+"""Command line: ``switchsurf demo``, ``build``, ``build-slices``, ``contact`` and ``geometry``.
 
 Run ``switchsurf --help`` (or ``python -m switchsurf --help``). Long work
 draws a progress bar on stderr once it has taken more than half a second
@@ -406,6 +406,250 @@ def _add_contact(sub):
     c.set_defaults(func=_contact)
 
 
+# --------------------------------------------------------------- geometry
+def _plain_or_switch(curve, sections, ends, longitudinal):
+    """A thesis-mode rail on ``curve``: one section swept along it (a plain rail), or the switch."""
+    from .surfaces.thesis import SwitchSurface
+
+    if len(sections) == 1:
+        if any(ends.values()):
+            raise SwitchSurfError("--incoming/--outgoing join a switch's sections to the plain rail; this rail "
+                                  "is one section, a plain rail already", fix="drop them for this rail")
+        lo, hi = curve.S_range
+        return SwitchSurface(curve, [sections[0].replace(S=lo), sections[0].replace(S=hi)], longitudinal="linear")
+    return SwitchSurface(curve, sections, longitudinal=longitudinal, **ends)
+
+
+def _geometry_ends(args):
+    """{side: {"incoming": ProfileSection or None, "outgoing": ...}} from the curves --incoming/--outgoing declare."""
+    from .io.profiles import read_profiles
+
+    ends = {side: {"incoming": None, "outgoing": None} for side in ("left", "right")}
+    rule = {} if args.segmentation == "sign" else {"segmentation": "pattern", "pattern": (-1,)}
+    for which in ("incoming", "outgoing"):
+        for path in getattr(args, which) or ():
+            found = read_profiles(path, **rule)
+            curve = found[0].curve if len(found) == 1 else None
+            if len(found) != 1 or curve not in ends:
+                raise SwitchSurfError(f"the {which} profile file must hold one section on a declared curve "
+                                      f"(left or right); it holds {len(found)} on {curve}", file=path,
+                                      fix="give a native profile file with one section and a '# curve: left' "
+                                          "or '# curve: right' line")
+            if ends[curve][which] is not None:
+                raise SwitchSurfError(f"two --{which} files for the {curve} rail", file=path,
+                                      fix=f"give at most one --{which} per rail")
+            ends[curve][which] = found[0]
+    return ends
+
+
+def _geometry_profiles(args):
+    """(RailPair, description) of TRACK LEFT_PROFILES RIGHT_PROFILES: thesis-mode rails on the track's curves."""
+    from .io.profiles import read_profiles
+    from .io.track import read_track
+    from .splines import SPLINE_KINDS
+    from .contact import RailPair
+
+    for option in ("track", "gauge", "depth"):
+        if getattr(args, option) is not None:
+            raise SwitchSurfError(f"--{option} places slices files; with TRACK LEFT RIGHT the rails lie on "
+                                  "the track's own curves", fix=f"drop --{option}")
+    longitudinal = args.longitudinal or "cubic"
+    if longitudinal not in SPLINE_KINDS:
+        raise SwitchSurfError(f"--longitudinal {longitudinal} is not a spline kind",
+                              fix="use one of " + ", ".join(SPLINE_KINDS))
+    track_file, *files = args.source
+    track = read_track(track_file)
+    ends = _geometry_ends(args)
+    rule = {} if args.segmentation == "sign" else {"segmentation": "pattern"}
+    surfaces = {}
+    for side, path in zip(("left", "right"), files):
+        sections = read_profiles(path, **rule)
+        if len(sections) == 1 and rule:        # a plain rail head is one crown: with the pattern rule, that
+            sections = read_profiles(path, segmentation="pattern", pattern=(-1,))
+        declared = {sec.curve for sec in sections if sec.curve is not None}
+        if declared and declared != {side}:
+            raise SwitchSurfError(f"the {side} rail's profile file declares the {declared.pop()} curve", file=path,
+                                  fix="give TRACK LEFT_PROFILES RIGHT_PROFILES in that order")
+        for sec in sections:
+            sec.check_segmentation()
+        surfaces[side] = _plain_or_switch(track[side], sections, ends[side], longitudinal)
+    rails = RailPair.from_track(track, surfaces["left"], surfaces["right"])
+    names = " and ".join(pathlib.Path(f).name for f in files)
+    return rails, f"{names} on the curves of {pathlib.Path(track_file).name}"
+
+
+def _geometry_slices(args):
+    """(RailPair, description) of LEFT.slcs RIGHT.slcs: parts mode, on --track's curves or by the gauge rule."""
+    from .contact import RailPair
+    from .io.slcs import surface_from_slices
+    from .surfaces.parts import LONGITUDINAL_KINDS
+
+    if args.incoming or args.outgoing or args.segmentation != "sign":
+        raise SwitchSurfError("--incoming, --outgoing and --segmentation build thesis-mode rails; a slices file "
+                              "holds its own end slices and parts", fix="drop them, or give TRACK LEFT RIGHT")
+    longitudinal = args.longitudinal or "auto"
+    kinds = ("auto",) + LONGITUDINAL_KINDS
+    if longitudinal not in kinds:
+        raise SwitchSurfError(f"--longitudinal {longitudinal} is not a scheme of parts mode",
+                              fix="use one of " + ", ".join(kinds))
+    track = None
+    if args.track:
+        from .io.track import read_track
+
+        if args.gauge is not None or args.depth is not None:
+            raise SwitchSurfError("--gauge/--depth place the slices by the gauge rule; with --track they lie on "
+                                  "its curves", fix="drop --gauge and --depth, or --track")
+        track = read_track(args.track)
+    surfaces = {side: surface_from_slices(path, curve=track[side] if track else None, side=side,
+                                          longitudinal=None if longitudinal == "auto" else longitudinal,
+                                          profile_scale=args.profile_scale, progress=args.progress)
+                for side, path in zip(("left", "right"), args.source)}
+    names = " and ".join(pathlib.Path(f).name for f in args.source)
+    if track is not None:
+        return RailPair.from_track(track, surfaces["left"], surfaces["right"]), \
+            f"{names} on the curves of {pathlib.Path(args.track).name}"
+    gauge = 1.435 if args.gauge is None else args.gauge
+    depth = 0.014 if args.depth is None else args.depth
+    rails = RailPair.by_gauge(surfaces["left"], surfaces["right"], gauge=gauge, depth=depth)
+    return rails, f"{names}, {1000 * gauge:g} mm gauge {1000 * depth:g} mm down (profile origins " \
+                  f"{rails.spacing:.6f} m apart)"
+
+
+def _geometry_rails(args):
+    """The RailPair of the geometry command's SOURCE: TRACK LEFT RIGHT, or LEFT.slcs RIGHT.slcs."""
+    slcs = [pathlib.Path(f).suffix.lower() == ".slcs" for f in args.source]
+    if len(args.source) == 2 and all(slcs):
+        return _geometry_slices(args)
+    if len(args.source) == 3 and not any(slcs):
+        return _geometry_profiles(args)
+    raise SwitchSurfError(f"{len(args.source)} SOURCE files given ({', '.join(args.source)})",
+                          fix="give TRACK LEFT_PROFILES RIGHT_PROFILES (native files), or LEFT.slcs RIGHT.slcs")
+
+
+def _geometry_wheelset(args):
+    """The Wheelset of --wheel (and --left-wheel), by --spacing or by the flange backs."""
+    from .contact import Wheelset, read_wheel
+
+    left = read_wheel(args.left_wheel or args.wheel, nominal_radius=args.nominal_radius, side="left")
+    right = read_wheel(args.wheel, nominal_radius=args.nominal_radius, side="right")
+    if args.flange_back is not None:
+        if args.spacing is not None:
+            raise SwitchSurfError("--spacing and --flange-back both place the wheels",
+                                  fix="give one: --spacing (profile origins) or --flange-back (flange backs)")
+        return Wheelset.by_flange_back(left, right, distance=args.flange_back, position=args.flange_back_position)
+    return Wheelset(left, right, spacing=1.5 if args.spacing is None else args.spacing)
+
+
+def _geometry(args):
+    """``switchsurf geometry SOURCE --wheel W --S a:b:n --y a:b:n --out table.csv``: contact geometry functions."""
+    import numpy as np
+
+    from .contact import contact_geometry
+
+    output_path(args.out, suffixes=(".csv",), what="the table", format="CSV",
+                inputs=(*args.source, args.wheel, args.left_wheel, args.track,
+                        *(args.incoming or ()), *(args.outgoing or ())))
+    S_values, y_values = positions(args.S, "--S"), positions(args.y, "--y")
+    check_length(args.nominal_radius, "--nominal-radius", max_plausible=MAX_RADIUS, example="0.46")
+    check_angle(args.yaw, "--yaw")
+    for option, example in (("spacing", "1.5"), ("flange_back", "1.360"), ("gauge", "1.435"), ("depth", "0.014")):
+        if getattr(args, option) is not None:
+            positive(getattr(args, option), "--" + option.replace("_", "-"), unit="m", example=example)
+    real_scalar(args.flange_back_position, "--flange-back-position", fix="give it in metres, e.g. -0.070")
+    _profile_scale(args)
+    start = time.perf_counter()
+    wheelset = _geometry_wheelset(args)
+    rails, where = _geometry_rails(args)
+    table = contact_geometry(rails, wheelset, S_values, y_values, yaw=args.yaw, progress=args.progress)
+    table.to_csv(args.out)
+    jumps = int(np.count_nonzero(np.abs(np.diff(table.right.y, axis=0)) > 0.005)
+                + np.count_nonzero(np.abs(np.diff(table.left.y, axis=0)) > 0.005))
+    print(f"wrote {args.out}: {S_values.size * y_values.size} positions ({S_values.size} S x {y_values.size} y) "
+          f"of the wheelset on {where}, delta r {1000 * np.nanmin(table.delta_r):.4f}.."
+          f"{1000 * np.nanmax(table.delta_r):.4f} mm, roll {1000 * np.nanmin(table.roll):.4f}.."
+          f"{1000 * np.nanmax(table.roll):.4f} mrad, {jumps} jumps of a contact by more than 5 mm between "
+          f"neighbouring S ({time.perf_counter() - start:.2f} s)")
+    return 0
+
+
+_GEOMETRY_HELP = """SOURCE is a native track file and the native profile files of its left and
+right rails (TRACK LEFT RIGHT; thesis mode on the track's curves, a file of one
+section a plain rail swept along its curve; --incoming and --outgoing join a
+switch to its plain rails, each to the rail of the curve its file declares),
+or a pair of CONTACT slices files (LEFT.slcs RIGHT.slcs; parts mode, on the
+curves of --track, or on straight lines placed by the gauge rule: --gauge
+measured --depth below the top of each rail, between the gauge faces).
+
+The wheels: --wheel is read as the right wheel and, mirrored, as the left one
+(--left-wheel another file); their profile origins --spacing apart (default
+1.5 m), or placed by their flange backs: --flange-back distance, the flange
+back at --flange-back-position in the profile (CONTACT's FBDIST and FBPOS;
+-0.070 for CONTACT's S1002, 0 for MiniProf wheels).
+
+Positions are in metres in the track centre line's frame: --S the wheelset
+centre's track position, --y its lateral displacement (to the left); a:b:n
+gives n values from a to b, a,b,c a list, a single number one value. Every S
+is combined with every y. The wheelset rests on both rails without load.
+
+The CSV has one row per (S, y), S outer, and columns (switchsurf.contact_geometry):
+  S, y, dz, roll, delta_r (r_left - r_right), and per wheel (left_, right_)
+  the first contact's y on the rail, y_wheel, radius, angle, n_contacts and
+  second_gap; lengths in m, angles in rad.
+
+examples:
+  switchsurf geometry switchsurf/data/demo_track.csv switchsurf/data/demo_left_rail.csv \\
+      switchsurf/data/demo_switch.csv --incoming switchsurf/data/demo_incoming.csv \\
+      --outgoing switchsurf/data/demo_outgoing.csv --wheel switchsurf/data/contact/MBench_S1002_v3.prw \\
+      --S 0:29:30 --y -0.006:0.006:7 --out demo_geometry.csv
+  switchsurf geometry left.slcs right.slcs --wheel s1002.prw --flange-back 1.360 \\
+      --flange-back-position -0.070 --S 0:10:101 --y 0 --out table.csv
+"""
+
+
+def _add_geometry(sub):
+    c = sub.add_parser("geometry", help="contact geometry functions of a wheelset on two rails, to CSV",
+                       description="Rest a rigid wheelset on both rails at every (S, y) position asked for and\n"
+                                   "write its lift, roll, rolling radius difference and each wheel's contact\n"
+                                   "(switchsurf.contact_geometry).",
+                       epilog=_GEOMETRY_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("source", nargs="+", metavar="SOURCE",
+                   help="TRACK LEFT_PROFILES RIGHT_PROFILES (native files), or LEFT.slcs RIGHT.slcs")
+    c.add_argument("--wheel", required=True,
+                   help="wheel profile file (.prw, .whl/.ban or two-column text, CONTACT's frame, mm): the right "
+                        "wheel, and mirrored the left one")
+    c.add_argument("--left-wheel", default=None, help="another profile file for the left wheel")
+    c.add_argument("--S", required=True, help="track positions of the wheelset centre, a:b:n (m)")
+    c.add_argument("--y", default="0", help="lateral places of the wheelset centre, a:b:n (m, to the left; default 0)")
+    c.add_argument("--out", required=True, help="output file (.csv)")
+    c.add_argument("--nominal-radius", type=float, default=0.46,
+                   help="wheel rolling radius at the profile origin (m, default 0.46)")
+    c.add_argument("--spacing", type=float, default=None,
+                   help="distance between the wheels' profile origins (m, default 1.5)")
+    c.add_argument("--flange-back", type=float, default=None,
+                   help="place the wheels by their flange-back distance instead (m, e.g. 1.360)")
+    c.add_argument("--flange-back-position", type=float, default=0.0,
+                   help="where the flange back lies in the wheel profile, towards the field side (m; default 0, "
+                        "MiniProf; -0.070 for CONTACT's S1002)")
+    c.add_argument("--yaw", type=float, default=0.0, help="yaw of the wheelset about z (rad, default 0)")
+    c.add_argument("--incoming", action="append", default=None,
+                   help="native profile file of a plain rail before a switch (one section; the rail of its curve)")
+    c.add_argument("--outgoing", action="append", default=None,
+                   help="native profile file of a plain rail after a switch (one section; the rail of its curve)")
+    c.add_argument("--segmentation", choices=("sign", "pattern"), default="sign",
+                   help="how each section is split (TRACK LEFT RIGHT): at the sign changes of z'' (default) "
+                        "or by fitting the crown-valley-crown pattern")
+    c.add_argument("--longitudinal", default=None,
+                   help="scheme in S: a spline kind for TRACK LEFT RIGHT (default cubic); auto, not-a-knot, "
+                        "adaptive or pchip for slices (default auto)")
+    c.add_argument("--track", default=None, help="native track file whose curves carry the slices")
+    c.add_argument("--gauge", type=float, default=None, help="track gauge for slices without --track (m, default 1.435)")
+    c.add_argument("--depth", type=float, default=None,
+                   help="gauge measuring depth below the top of the rails (m, default 0.014)")
+    c.add_argument("--profile-scale", type=float, default=None,
+                   help="mm per unit of plain-text slice profiles (1000 for metres; default: guessed per file)")
+    c.set_defaults(func=_geometry)
+
+
 class _Mistake(Exception):
     """A command line argparse refused, with the message to print."""
 
@@ -426,6 +670,7 @@ def _parser():
     _add_build(sub)
     _add_build_slices(sub)
     _add_contact(sub)
+    _add_geometry(sub)
     return p
 
 
