@@ -16,7 +16,8 @@ __all__ = ["SMOOTHING_LAM", "profile_overshoot", "noisy_section",
            "compare_segmentations", "with_kind",
            "longitudinal_excursion", "spline_choice_numbers", "spline_choice_table",
            "format_choice_row", "CHOICE_HEADER", "GapFunction", "gap_function", "contact_transfers",
-           "transfer_position"]
+           "transfer_position", "on_blade", "blade_transfer", "blade_transfers", "wheelset_along_switch",
+           "demo_blade_transfer"]
 
 
 #: Smoothing parameter (m³) of a ``smoothing`` profile in the course's comparisons:
@@ -645,3 +646,180 @@ def transfer_position(surface, wheel, between, *, along="S", S=None, y=0.0, spli
             b = mid
     mid = 0.5 * (a + b)
     return mid, place(mid)
+
+
+# ------------------------------------------------------------- a wheelset on the turnout (notebook 10)
+def on_blade(surface, S, y):
+    """Whether rail points (S, y) of a blade-beside-stock-rail switch lie on the blade.
+
+    The switch's sections have three segments (the demo's: I the blade's
+    crown, II the valley, III the stock rail's crown, in decreasing y); a
+    point is on the blade on segment I, or on the half of the valley next
+    to it. Before the toe the incoming stock rail continues segment III
+    (nothing is on the blade), beyond the sections the outgoing blade
+    continues segment I (all is).
+
+    Parameters
+    ----------
+    surface : SwitchSurface
+        The switch rail (a right rail: the blade at the larger y).
+    S, y : array_like
+        Track positions along the rail and lateral places in its frame (m),
+        broadcast together (a contact's ``x`` and ``y``).
+
+    Returns
+    -------
+    ndarray of bool
+        The broadcast shape of S and y; False where no segment covers y.
+    """
+    seg, t = surface.locate(S, y, missing="nan")
+    with np.errstate(invalid="ignore"):
+        return (seg == 0) | ((seg == 1) & (t < 0.5))
+
+
+def blade_transfer(rails, wheelset, between, y=0.0, *, tol=1e-2, points=12):
+    """Where in S the right wheel's first contact goes over to the blade, at lateral place y.
+
+    The interval is searched by grids of ``points`` positions, each over the
+    interval the last one found, until it is ``tol`` wide: a grid is one
+    :func:`switchsurf.contact_geometry` call, which places many wheelsets
+    for little more than the price of one.
+
+    Parameters
+    ----------
+    rails : RailPair
+        Its right rail the switch (:func:`on_blade` tells the blade).
+    wheelset : Wheelset
+        The wheels.
+    between : (float, float)
+        Two centre-line positions (m), the first contact on the stock rail
+        at the first and on the blade at the second.
+    y : float
+        Lateral place of the wheelset centre (m).
+    tol : float
+        Width of the final interval (m).
+    points : int
+        Positions per grid, ends included (>= 3).
+
+    Returns
+    -------
+    float
+        The middle of the final interval (m, centre-line S): between the
+        last position on the stock rail and the first on the blade.
+
+    Raises
+    ------
+    ValueError
+        The first contact on the blade at the first end of ``between`` or on
+        the stock rail at the second.
+    """
+    from ..contact import contact_geometry
+
+    a, b = (float(v) for v in between)
+    first = True
+    while first or b - a > tol:
+        S = np.linspace(a, b, points)
+        table = contact_geometry(rails, wheelset, S, [float(y)])
+        on = on_blade(rails.right, table.right.x[:, 0], table.right.y[:, 0])
+        if first and (on[0] or not on[-1]):
+            raise ValueError(f"the first contact is not on the stock rail at S = {a} m and on the blade at "
+                             f"{b} m (y = {y} m)")
+        k = int(np.argmax(on))
+        a, b, first = float(S[k - 1]), float(S[k]), False
+    return 0.5 * (a + b)
+
+
+def blade_transfers(rails, wheelset, table, *, tol=1e-2):
+    """Per lateral place of a contact geometry table, the first S where the right wheel takes the blade.
+
+    Parameters
+    ----------
+    rails : RailPair
+        The rails of the table (its right rail the switch).
+    wheelset : Wheelset
+        Its wheels.
+    table : ContactGeometry
+        :func:`switchsurf.contact_geometry` over increasing S.
+    tol : float
+        Each transfer is bisected (:func:`blade_transfer`) to ``tol`` (m).
+
+    Returns
+    -------
+    on : ndarray of bool, shape (n_S, n_y)
+        Whether the right wheel's first contact lies on the blade.
+    S : ndarray, shape (n_y,)
+        The first S (m) where it goes over to the blade; NaN where it does
+        not within the table.
+    """
+    on = on_blade(rails.right, table.right.x, table.right.y)
+    out = np.full(table.y.size, np.nan)
+    for j, y in enumerate(table.y):
+        k = np.flatnonzero(on[1:, j] & ~on[:-1, j])
+        if k.size:
+            out[j] = blade_transfer(rails, wheelset, (table.S[k[0]], table.S[k[0] + 1]), float(y), tol=tol)
+    return on, out
+
+
+def wheelset_along_switch(rails, wheelset, S, y=0.0, *, tol=1e-2):
+    """Δr along the switch at one lateral place, and where the right wheel takes the blade.
+
+    Parameters
+    ----------
+    rails : RailPair
+        Its right rail the switch.
+    wheelset : Wheelset
+        The wheels.
+    S : array_like, shape (n,)
+        Increasing centre-line positions (m).
+    y : float
+        Lateral place of the wheelset centre (m).
+    tol : float
+        The transfer is bisected to ``tol`` (m).
+
+    Returns
+    -------
+    dict
+        ``S`` (m), ``delta_r`` and ``roll`` (shape (n,), m and rad),
+        ``transfer`` (m, NaN when the blade does not take the wheel within
+        S) and ``table`` (the :class:`~switchsurf.contact.ContactGeometry`).
+    """
+    from ..contact import contact_geometry
+
+    table = contact_geometry(rails, wheelset, np.asarray(S, dtype=float), [float(y)])
+    _, transfer = blade_transfers(rails, wheelset, table, tol=tol)
+    return {"S": table.S, "delta_r": table.delta_r[:, 0], "roll": table.roll[:, 0],
+            "transfer": float(transfer[0]), "table": table}
+
+
+def demo_blade_transfer(right, wheelset=None, S=(13.0, 14.0, 15.0, 16.0, 17.0, 18.0), y=0.0, *, tol=1e-2):
+    """Where the demo wheelset's right wheel takes the blade of a demo switch built another way (notebook 07).
+
+    The surface replaces the right rail of :func:`switchsurf.demo.rails`
+    (the left stays the plain stock rail); the transfer is found among the
+    positions ``S`` and refined to ``tol`` (:func:`wheelset_along_switch`).
+
+    Parameters
+    ----------
+    right : SwitchSurface
+        A surface of the demo's sections on ``track.right`` (any spline
+        choice, with or without the plain-rail ends).
+    wheelset : Wheelset, optional
+        Default :func:`switchsurf.demo.wheelset`.
+    S : sequence of float
+        Increasing centre-line positions (m) to look for the transfer among.
+    y : float
+        Lateral place of the wheelset centre (m).
+    tol : float
+        The transfer is refined to ``tol`` (m).
+
+    Returns
+    -------
+    float
+        Centre-line S (m) of the transfer; NaN when the blade does not take
+        the wheel within ``S``.
+    """
+    from ..contact import RailPair
+    from . import demo
+
+    rails = RailPair.from_track(demo.load_track(), demo.rails().left, right)
+    return wheelset_along_switch(rails, wheelset or demo.wheelset(), S, y, tol=tol)["transfer"]

@@ -187,7 +187,7 @@ def rails(spline="cubic", longitudinal="cubic"):
     ProfileError, SurfaceError
         An unknown spline kind.
     """
-    from .. import RailPair
+    from ..contact import RailPair
     from ..surfaces.thesis import SwitchSurface
 
     track, sections = load(spline)
@@ -224,8 +224,7 @@ def wheelset(nominal_radius=0.46):
     ProfileError
         A nominal radius that is not a plausible length.
     """
-    from .. import Wheelset
-    from ..contact import read_wheel
+    from ..contact import Wheelset, read_wheel
 
     path = contact_path("MBench_S1002_v3.prw")
     return Wheelset.by_flange_back(read_wheel(path, nominal_radius, side="left"),

@@ -963,3 +963,171 @@ def plot_contact_points(surface, scan, ax=None, *, margin=0.01, n=200, cmap="ter
            title="contact points on the surface, seen from above")
     ax.legend(fontsize="x-small", loc="best")
     return fig
+
+
+# ------------------------------------------------------------- a wheelset on the turnout (notebook 10)
+def wheel_outline(wheel, touch, s=None):
+    """The wheel's profile at the bottom of its circles, placed as at a first touch, in the rail's frame.
+
+    The wheel centre is C = (shift + pivot_y, R0 + dz); a profile point
+    (y_w, z_w) lies at C + Rx(roll)·(y_w − pivot_y, z_w − R0) in the
+    yz-plane (yaw, which moves the bottom points along the track, is left
+    out: exact for yaw = 0).
+
+    Parameters
+    ----------
+    wheel : WheelProfile
+        The wheel that touched.
+    touch : FirstTouch
+        Its first touch (``shift``, ``roll``, ``pivot_y``, ``dz``).
+    s : array_like, optional
+        Profile arc lengths (m); default 600 points over the whole profile.
+
+    Returns
+    -------
+    y, z : ndarray
+        In the rail's frame (m), the shape of ``s``.
+    """
+    s = np.linspace(0.0, wheel.length, 600) if s is None else np.asarray(s, dtype=float)
+    yw, zw = wheel.point(s)
+    p = 0.0 if touch.pivot_y is None else touch.pivot_y
+    R0 = wheel.nominal_radius
+    c, sn = np.cos(touch.roll), np.sin(touch.roll)
+    u, v = yw - p, zw - R0
+    return touch.shift + p + c * u - sn * v, R0 + touch.dz + sn * u + c * v
+
+
+def plot_wheelset(rails, wheelset, contact, axes=None, *, margin=0.01):
+    """Both wheels on both rails at a solved pose, and the contacts on the wheel profiles.
+
+    Top: each rail's cross-section at its S (black) with its wheel at the
+    solved lift and roll (blue) and the contacts (dots, first filled), in
+    that rail's frame (mm), left rail left. Bottom: each wheel's own profile
+    (y_w, z_w) with the same contacts at their places on the wheel, labelled
+    with their rolling radii.
+
+    Parameters
+    ----------
+    rails : RailPair
+        The rails (:func:`switchsurf.demo.rails`).
+    wheelset : Wheelset
+        The wheels.
+    contact : WheelsetContact
+        :func:`switchsurf.wheelset_contact`'s result for them.
+    axes : array of matplotlib.axes.Axes, shape (2, 2), optional
+        Axes to draw into; a new figure when omitted.
+    margin : float
+        Space (m) shown beyond each wheel's lateral extent.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn into.
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(2, 2, figsize=(12, 6.4), height_ratios=[1.3, 1], layout="constrained")
+    else:
+        fig = axes[0, 0].figure
+    for col, side in enumerate(("left", "right")):
+        rail, wheel, touch = getattr(rails, side), getattr(wheelset, side), getattr(contact, side)
+        top, bottom = axes[0, col], axes[1, col]
+        _rail_section(top, rail, touch.S, color="k", lw=1.3, label=f"{side} rail at S = {touch.S:.3f} m")
+        y, z = wheel_outline(wheel, touch)
+        top.plot(1000 * y, 1000 * z, color="tab:blue", lw=1.5, label=f"{side} wheel")
+        s = np.linspace(0.0, wheel.length, 600)
+        yw, zw = wheel.point(s)
+        bottom.plot(1000 * yw, 1000 * zw, color="tab:blue", lw=1.5)
+        for k, c in enumerate(touch.contacts):
+            col_k = CONTACT_COLOURS[k % len(CONTACT_COLOURS)]
+            fill = col_k if k == 0 else "none"
+            top.plot(1000 * c.y, 1000 * c.z, "o", mfc=fill, mec=col_k, ms=7,
+                     label=f"contact {k + 1}: rail y = {1000 * c.y:.2f} mm, {c.angle:+.3f} rad")
+            py, pz = wheel.point(c.s_wheel)
+            bottom.plot(1000 * py, 1000 * pz, "o", mfc=fill, mec=col_k, ms=7,
+                        label=f"contact {k + 1}: y_w = {1000 * c.y_wheel:.2f} mm, r = {1000 * c.radius:.3f} mm")
+        lo, hi = touch.shift + wheel.y_range[0] - margin, touch.shift + wheel.y_range[1] + margin
+        z_rail = rail.height(touch.S, np.linspace(lo, hi, 300))
+        top.set(xlim=(1000 * lo, 1000 * hi), ylim=(1000 * (np.nanmin(z) - 0.004), 1000 * (np.nanmax(z_rail) + 0.012)),
+                aspect="equal", xlabel=f"y (mm) in the {side} rail's frame", ylabel="z (mm)",
+                title=f"{side}: wheel on rail")
+        bottom.set(xlabel="y_w (mm) on the wheel", ylabel="z_w (mm)", title=f"{side} wheel's profile")
+        for a in (top, bottom):
+            a.grid(alpha=0.3)
+            a.legend(fontsize="x-small", loc="lower left")
+    fig.suptitle(f"wheelset at S = {contact.S:.3f} m, y = {1000 * contact.y:+.2f} mm: dz = {1000 * contact.dz:.4f} mm, "
+                 f"roll = {1000 * contact.roll:+.4f} mrad, Δr = {1000 * contact.delta_r:+.4f} mm")
+    return fig
+
+
+def plot_delta_r_along(table, ax=None, *, transfers=None):
+    """Δr = r_left − r_right along the track, one line per lateral place of a contact geometry table.
+
+    Parameters
+    ----------
+    table : ContactGeometry
+        :func:`switchsurf.contact_geometry`'s table.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into; a new figure when omitted.
+    transfers : array_like, shape (n_y,), optional
+        The S (m) where the right wheel takes the blade, per lateral place
+        (:func:`~switchsurf.course.analysis.blade_transfers`), marked on each
+        line; NaN for none.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn into (that of ``ax`` when given).
+    """
+    import matplotlib.pyplot as plt
+
+    fig, ax = _axes(ax, figsize=(10, 4), layout="constrained")
+    colours = plt.get_cmap("coolwarm")(np.linspace(0.0, 1.0, table.y.size))
+    for j, y in enumerate(table.y):
+        ax.plot(table.S, 1000 * table.delta_r[:, j], ".-", color=colours[j], lw=1, ms=3,
+                label=f"y = {1000 * y:+.1f} mm")
+        if transfers is not None and np.isfinite(transfers[j]):
+            ax.axvline(transfers[j], color=colours[j], lw=0.8, ls=":")
+    ax.set(xlabel="S (m), centre line", ylabel="Δr = r_left − r_right (mm)",
+           title="rolling radius difference along the turnout" + ("; dotted: the right wheel takes the blade"
+                                                                 if transfers is not None else ""))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="x-small", ncol=2)
+    return fig
+
+
+def plot_blade_map(table, on_blade, transfers, ax=None):
+    """Which rail carries the right wheel over (S, y), and the line where the blade takes it.
+
+    Parameters
+    ----------
+    table : ContactGeometry
+        :func:`switchsurf.contact_geometry`'s table.
+    on_blade : ndarray of bool, shape (n_S, n_y)
+        Whether the right wheel's first contact is on the blade
+        (:func:`~switchsurf.course.analysis.blade_transfers`).
+    transfers : ndarray, shape (n_y,)
+        The S (m) of the transfer per lateral place (NaN for none).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into; a new figure when omitted.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn into (that of ``ax`` when given).
+    """
+    from matplotlib.colors import ListedColormap
+
+    fig, ax = _axes(ax, figsize=(10, 3.6), layout="constrained")
+    ax.pcolormesh(table.S, 1000 * table.y, on_blade.T.astype(float), shading="nearest",
+                  cmap=ListedColormap(["#c6dbef", "#fcbba1"]), vmin=0, vmax=1)
+    ok = np.isfinite(transfers)
+    ax.plot(np.asarray(transfers)[ok], 1000 * table.y[ok], "o-", color="k", lw=1.5, ms=4,
+            label="the right wheel takes the blade")
+    ax.plot([], [], "s", color="#c6dbef", ms=9, label="on the stock rail")
+    ax.plot([], [], "s", color="#fcbba1", ms=9, label="on the blade")
+    ax.set(xlabel="S (m), centre line", ylabel="wheelset y (mm), to the left",
+           title="the right wheel's first contact over the turnout")
+    ax.legend(fontsize="x-small", loc="upper left")
+    return fig

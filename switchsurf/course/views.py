@@ -17,7 +17,7 @@ from .analysis import (CHOICE_HEADER, format_choice_row, noisy_section, profile_
 
 __all__ = ["show_rotation", "show_track_frame", "show_profile", "show_segments", "show_segmentation_rules",
            "show_node_interpolation",
-           "show_surface", "show_spline_choice", "show_crossing_section", "show_contact"]
+           "show_surface", "show_spline_choice", "show_crossing_section", "show_contact", "show_wheelset"]
 
 
 def _render(fig):
@@ -738,3 +738,42 @@ def show_contact(surface, wheel, S, y=0.0, near=0.0005, ds=1e-3):
     b.set_xlim(a.get_xlim())
     _render(fig)
     return {"S": S, "y": y, "touch": touch, "dz": touch.dz, "contacts": contacts, "gap": gap, "figure": fig}
+
+
+def show_wheelset(rails, wheelset, S, y=0.0):
+    """A wheelset resting on both rails at (S, y): its lift, roll, Δr and each wheel's contacts (notebook 10).
+
+    Prints the solved pose (:func:`switchsurf.wheelset_contact`) and, per
+    wheel, every contact: its place on the rail and on the wheel, rolling
+    radius and contact angle; draws both wheels on both rails and the
+    contacts on the wheel profiles
+    (:func:`~switchsurf.course.plotting.plot_wheelset`).
+
+    Parameters
+    ----------
+    rails : RailPair
+        The rails (:func:`switchsurf.demo.rails`).
+    wheelset : Wheelset
+        The wheels (:func:`switchsurf.demo.wheelset`).
+    S, y : float
+        Centre-line position and lateral place of the wheelset centre (m).
+
+    Returns
+    -------
+    dict
+        ``S``, ``y``, ``dz`` (m), ``roll`` (rad), ``delta_r`` (m),
+        ``contact`` (the WheelsetContact), ``figure``.
+    """
+    from ..contact import wheelset_contact
+    from .plotting import plot_wheelset
+
+    g = wheelset_contact(rails, wheelset, float(S), float(y))
+    print(f"S = {g.S:.3f} m, y = {1000 * g.y:+.2f} mm: dz = {1000 * g.dz:.4f} mm, roll = {1000 * g.roll:+.4f} mrad, "
+          f"Δr = r_left − r_right = {1000 * g.delta_r:+.4f} mm")
+    for side in ("left", "right"):
+        for k, c in enumerate(getattr(g, side).contacts):
+            print(f"  {side:5s} contact {k + 1}: rail y = {1000 * c.y:8.3f} mm, wheel y_w = {1000 * c.y_wheel:8.3f} mm, "
+                  f"r = {1000 * c.radius:8.3f} mm, angle = {c.angle:+.4f} rad, gap = {1e6 * c.gap:7.2f} µm")
+    fig = plot_wheelset(rails, wheelset, g)
+    _render(fig)
+    return {"S": g.S, "y": g.y, "dz": g.dz, "roll": g.roll, "delta_r": g.delta_r, "contact": g, "figure": fig}

@@ -30,11 +30,12 @@ from ipywidgets import Dropdown, FloatSlider, HBox, IntProgress, IntSlider, Labe
 
 from ..segments import segment_name
 from .views import (show_contact, show_crossing_section, show_node_interpolation, show_profile, show_rotation,
-                    show_segmentation_rules, show_segments, show_spline_choice, show_surface, show_track_frame)
+                    show_segmentation_rules, show_segments, show_spline_choice, show_surface, show_track_frame,
+                    show_wheelset)
 
 __all__ = ["Interactive", "WidgetCallbackError", "slider", "int_slider", "dropdown", "rotation_widget",
            "track_widget", "profile_widget", "segments_widget", "segmentation_rules_widget",
-           "node_interpolation_widget", "surface_widget", "spline_choice_widget", "crossing_widget", "contact_widget", "ProgressBar", "progress_bar"]
+           "node_interpolation_widget", "surface_widget", "spline_choice_widget", "crossing_widget", "contact_widget", "wheelset_widget", "ProgressBar", "progress_bar"]
 
 
 class WidgetCallbackError(RuntimeError):
@@ -753,6 +754,43 @@ def contact_widget(surface, wheel, S=None, y=0.0, *, S_range=None, y_range=(-0.0
         y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
         near=fixed(near),
         ds=fixed(1e-3),
+    )
+
+
+def wheelset_widget(rails, wheelset, S=None, y=0.0, *, S_range=None, y_range=(-0.006, 0.006), S_step=None,
+                    y_step=1e-4):
+    """Sliders for a wheelset's position S and lateral place y on a pair of rails (notebook 10).
+
+    Parameters
+    ----------
+    rails : RailPair
+        The rails (:func:`switchsurf.demo.rails`).
+    wheelset : Wheelset
+        The wheels.
+    S, y : float, optional
+        Initial position (m); S defaults to the middle of ``S_range``.
+    S_range : (float, float), optional
+        Slider range of S (m); default ``rails.S_range``.
+    y_range : (float, float)
+        Slider range of the lateral place (m).
+    S_step, y_step : float, optional
+        Slider steps (m); S_step defaults to a power of ten giving at least 500 steps.
+
+    Returns
+    -------
+    Interactive
+        Calls :func:`~switchsurf.course.views.show_wheelset`; ``result`` is its dict.
+    """
+    lo, hi = (float(v) for v in (rails.S_range if S_range is None else S_range))
+    S = 0.5 * (lo + hi) if S is None else float(S)
+    S_step = _step(hi - lo) if S_step is None else S_step
+    digits = max(int(-np.floor(np.log10(S_step))), 0)
+    return Interactive(
+        show_wheelset,
+        rails=fixed(rails),
+        wheelset=fixed(wheelset),
+        S=slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
+        y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
     )
 
 
