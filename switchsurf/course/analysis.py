@@ -821,5 +821,6 @@ def demo_blade_transfer(right, wheelset=None, S=(13.0, 14.0, 15.0, 16.0, 17.0, 1
     from ..contact import RailPair
     from . import demo
 
-    rails = RailPair.from_track(demo.load_track(), demo.rails().left, right)
+    track = demo.load_track()
+    rails = RailPair.from_track(track, demo.left_rail(track=track), right)
     return wheelset_along_switch(rails, wheelset or demo.wheelset(), S, y, tol=tol)["transfer"]

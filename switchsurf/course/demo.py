@@ -14,7 +14,7 @@ import numpy as np
 from ..segments import segment_name
 
 __all__ = ["TOE", "load", "load_track", "load_sections", "load_end_profiles", "load_left_rail", "track_path",
-           "switch_path", "contact_path", "load_true_breakpoints", "rails", "wheelset",
+           "switch_path", "contact_path", "load_true_breakpoints", "rails", "left_rail", "wheelset",
            "track_summary", "run"]
 
 
@@ -160,8 +160,7 @@ def rails(spline="cubic", longitudinal="cubic"):
 
     Right: the complete switch (:func:`load_sections` on ``track.right``
     joined to :func:`load_end_profiles`), as the demo's surfaces build it.
-    Left: a plain stock rail along ``track.left``, :func:`load_left_rail`
-    swept (two copies at the curve's ends, linear in S). On the approach
+    Left: a plain stock rail along ``track.left`` (:func:`left_rail`). On the approach
     the two are mirror images, so a centred wheelset stands on them with
     Δr = 0 and no roll. The rail curves are placed by the gauge rule
     (``scripts/make_demo_track.py``): 1435 mm between the gauge faces 14 mm
@@ -193,10 +192,37 @@ def rails(spline="cubic", longitudinal="cubic"):
     track, sections = load(spline)
     incoming, outgoing = load_end_profiles(spline)
     right = SwitchSurface(track.right, sections, longitudinal=longitudinal, incoming=incoming, outgoing=outgoing)
+    return RailPair.from_track(track, left_rail(spline, track), right)
+
+
+def left_rail(spline="cubic", track=None):
+    """The demo turnout's plain left rail as a surface: :func:`load_left_rail` swept along ``track.left``.
+
+    Parameters
+    ----------
+    spline : str, optional
+        Profile spline kind z(y), one of :data:`switchsurf.SPLINE_KINDS`
+        (default ``"cubic"``).
+    track : Track, optional
+        The demo track, when it is at hand (default :func:`load_track`).
+
+    Returns
+    -------
+    SwitchSurface
+        Two copies of the profile at the ends of the left curve, linear in
+        S: the profile's z(y) at every S.
+
+    Raises
+    ------
+    ProfileError
+        An unknown spline kind.
+    """
+    from ..surfaces.thesis import SwitchSurface
+
+    curve = (load_track() if track is None else track).left
     plain = load_left_rail(spline)
-    lo, hi = track.left.S_range
-    left = SwitchSurface(track.left, [plain.replace(S=lo), plain.replace(S=hi)], longitudinal="linear")
-    return RailPair.from_track(track, left, right)
+    lo, hi = curve.S_range
+    return SwitchSurface(curve, [plain.replace(S=lo), plain.replace(S=hi)], longitudinal="linear")
 
 
 def wheelset(nominal_radius=0.46):
