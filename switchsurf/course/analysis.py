@@ -677,13 +677,38 @@ def on_blade(surface, S, y):
         return (seg == 0) | ((seg == 1) & (t < 0.5))
 
 
+def _refine_transfers(rails, wheelset, lo, hi, y, tol, points):
+    """Narrow each interval [lo_i, hi_i] (stock rail at lo, blade at hi) to ``tol`` by grids of ``points``.
+
+    All intervals are refined together: every grid is one batch of wheelsets
+    (:func:`~switchsurf.contact.wheelset.solve_wheelsets`), which costs little
+    more than one position. Returns the middles of the final intervals.
+    """
+    from ..contact.wheelset import solve_wheelsets
+
+    lo, hi, y = (np.array(v, dtype=float) for v in (lo, hi, y))
+    u = np.linspace(0.0, 1.0, points)
+    while lo.size and np.max(hi - lo) > tol:
+        S = lo[:, None] + (hi - lo)[:, None] * u[None, :]
+        Y = np.broadcast_to(y[:, None], S.shape)
+        sol = solve_wheelsets(rails, wheelset, S.ravel(), Y.ravel(), np.zeros(S.size))
+        x = np.array([t.contacts[0].x for t in sol.right])
+        yc = np.array([t.contacts[0].y for t in sol.right])
+        blade = on_blade(rails.right, x, yc).reshape(S.shape)
+        blade[:, -1] = True                      # hi is on the blade: the bracket holds
+        k = np.maximum(np.argmax(blade, axis=1), 1)
+        rows = np.arange(S.shape[0])
+        lo, hi = S[rows, k - 1], S[rows, k]
+    return 0.5 * (lo + hi)
+
+
 def blade_transfer(rails, wheelset, between, y=0.0, *, tol=1e-2, points=12):
     """Where in S the right wheel's first contact goes over to the blade, at lateral place y.
 
     The interval is searched by grids of ``points`` positions, each over the
-    interval the last one found, until it is ``tol`` wide: a grid is one
-    :func:`switchsurf.contact_geometry` call, which places many wheelsets
-    for little more than the price of one.
+    interval the last one found, until it is ``tol`` wide; a grid is one
+    batch of wheelsets, which places many for little more than the price of
+    one.
 
     Parameters
     ----------
@@ -716,20 +741,15 @@ def blade_transfer(rails, wheelset, between, y=0.0, *, tol=1e-2, points=12):
     from ..contact import contact_geometry
 
     a, b = (float(v) for v in between)
-    first = True
-    while first or b - a > tol:
-        S = np.linspace(a, b, points)
-        table = contact_geometry(rails, wheelset, S, [float(y)])
-        on = on_blade(rails.right, table.right.x[:, 0], table.right.y[:, 0])
-        if first and (on[0] or not on[-1]):
-            raise ValueError(f"the first contact is not on the stock rail at S = {a} m and on the blade at "
-                             f"{b} m (y = {y} m)")
-        k = int(np.argmax(on))
-        a, b, first = float(S[k - 1]), float(S[k]), False
-    return 0.5 * (a + b)
+    ends = contact_geometry(rails, wheelset, [a, b], [float(y)])
+    on = on_blade(rails.right, ends.right.x[:, 0], ends.right.y[:, 0])
+    if on[0] or not on[1]:
+        raise ValueError(f"the first contact is not on the stock rail at S = {a} m and on the blade at "
+                         f"{b} m (y = {y} m)")
+    return float(_refine_transfers(rails, wheelset, [a], [b], [float(y)], tol, points)[0])
 
 
-def blade_transfers(rails, wheelset, table, *, tol=1e-2):
+def blade_transfers(rails, wheelset, table, *, tol=1e-2, points=12):
     """Per lateral place of a contact geometry table, the first S where the right wheel takes the blade.
 
     Parameters
@@ -741,7 +761,10 @@ def blade_transfers(rails, wheelset, table, *, tol=1e-2):
     table : ContactGeometry
         :func:`switchsurf.contact_geometry` over increasing S.
     tol : float
-        Each transfer is bisected (:func:`blade_transfer`) to ``tol`` (m).
+        Each transfer is refined to ``tol`` (m), as :func:`blade_transfer`
+        does, all of them together.
+    points : int
+        Positions per refining grid (>= 3).
 
     Returns
     -------
@@ -753,10 +776,13 @@ def blade_transfers(rails, wheelset, table, *, tol=1e-2):
     """
     on = on_blade(rails.right, table.right.x, table.right.y)
     out = np.full(table.y.size, np.nan)
-    for j, y in enumerate(table.y):
-        k = np.flatnonzero(on[1:, j] & ~on[:-1, j])
-        if k.size:
-            out[j] = blade_transfer(rails, wheelset, (table.S[k[0]], table.S[k[0] + 1]), float(y), tol=tol)
+    found = [(j, int(k[0])) for j, k in ((j, np.flatnonzero(on[1:, j] & ~on[:-1, j])) for j in range(table.y.size))
+             if k.size]
+    if found:
+        cols = [j for j, _ in found]
+        lo = [table.S[k] for _, k in found]
+        hi = [table.S[k + 1] for _, k in found]
+        out[cols] = _refine_transfers(rails, wheelset, lo, hi, table.y[cols], tol, points)
     return on, out
 
 
