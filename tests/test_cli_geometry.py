@@ -113,3 +113,26 @@ def test_the_output_is_checked_before_any_work(tmp_path, capsys):
     assert "CSV" in capsys.readouterr().err
     assert main(["geometry", *DEMO, "--wheel", WHEEL, "--S", "1:2:x", "--out", str(tmp_path / "t.csv")]) == 2
     assert "--S" in capsys.readouterr().err
+
+
+def test_slices_files_on_the_curves_of_a_track(tmp_path):
+    # the same prismatic rail, as the left and the right rail of the demo track: on its straight
+    # approach the pair is the demo's plain track, the table that of RailPair.from_track
+    incoming, _ = ss.demo.load_end_profiles()
+    track = ss.demo.load_track()
+    plain = [incoming.replace(S=float(S)) for S in np.linspace(0.0, 29.9, 4)]
+    write_slices(tmp_path / "rail.slcs", SliceSet.from_sections(plain))
+    rail = str(tmp_path / "rail.slcs")
+    out = tmp_path / "track.csv"
+    assert main(["geometry", rail, rail, "--track", str(DATA / "demo_track.csv"), "--wheel", WHEEL,
+                 "--S", "2", "--y", "-0.003:0.003:3", "--out", str(out)]) == 0
+    left = ss.SwitchSurface.from_slices(rail, curve=track.left, side="left")
+    right = ss.SwitchSurface.from_slices(rail, curve=track.right, side="right")
+    rails = ss.RailPair.from_track(track, left, right)
+    csv = read_table(out)
+    assert_same_table(csv, ss.contact_geometry(rails, ss.demo.wheelset(), [2.0], [-0.003, 0.0, 0.003]))
+    # parts mode resamples the profile: within a few µm of the thesis-mode demo's Δr there
+    demo = ss.contact_geometry(ss.demo.rails(), ss.demo.wheelset(), [2.0], [-0.003, 0.0, 0.003])
+    np.testing.assert_allclose(csv["delta_r"], demo.delta_r[0], rtol=0, atol=5e-6)
+    assert main(["geometry", rail, rail, "--track", str(DATA / "demo_track.csv"), "--gauge", "1.435",
+                 "--wheel", WHEEL, "--S", "2", "--out", str(tmp_path / "x.csv")]) == 2
