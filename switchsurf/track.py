@@ -414,7 +414,7 @@ class Track:
     left, right : TrackCurve
         The reference lines of the left and right rails, each with its own
         arc length, frame and Euler angles (the demo track's are the centre
-        line offset by ±717.5 mm in the canted plane).
+        line offset by ±748.034 mm in the canted plane, placed by the gauge rule).
     """
 
     center: TrackCurve
