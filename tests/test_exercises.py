@@ -456,5 +456,5 @@ def test_the_printed_matrices_are_the_modules():
 def test_the_hidden_numbers_are_what_the_tasks_say():
     """Spot checks that the module's data are those the tasks quote (the solutions use the quoted ones)."""
     assert _center().S_range == (0.0, 30.0)
-    assert chapter02.RIGHT_OFFSET == -0.7175 and chapter04.SECTION_S == _section().S == 14.5
+    assert chapter02.RIGHT_OFFSET == -0.748034 and chapter04.SECTION_S == _section().S == 14.5
     assert ss.demo.load()[1][chapter05.NODE_SECTION].S == 9.0

@@ -21,7 +21,7 @@ import switchsurf as ss
 from switchsurf.course.exercises import chapter06, chapter07, chapter08, chapter09, chapter10, check, exercises
 
 REPO = Path(__file__).resolve().parents[1]
-NOTEBOOKS = {6: "06-switch-surface", 7: "07-spline-choices", 8: "08-real-crossing", 9: "09-wheel-on-the-switch"}
+NOTEBOOKS = {6: "06-switch-surface", 7: "07-spline-choices", 8: "08-real-crossing", 9: "09-wheel-on-the-switch", 10: "10-wheelset"}
 
 
 # ------------------------------------------------------------ independent truths
@@ -329,27 +329,6 @@ def test_each_notebook_ends_with_its_exercises_and_its_solutions_assert_them(cha
         assert "".join(call["source"]) == f'ss.course.check("{key}", answer)' and not call["outputs"]
     solution = "\n".join("".join(c["source"]) for c in cells(
         REPO / "notebooks" / "solutions" / f"{NOTEBOOKS[chapter]}-solutions.ipynb") if c["cell_type"] == "code")
-    for key in keys:
-        assert f'assert ss.course.check("{key}", answer)' in solution
-
-
-def test_chapter_10s_cells_wait_for_its_notebook_and_its_solutions_assert_them():
-    """Notebook 10 is written elsewhere; its exercise cells are kept beside its solutions until it is here."""
-    notebook = REPO / "notebooks" / "10-wheelset.ipynb"
-    keys = [ex.key for ex in exercises(10)]
-    path = REPO / "notebooks" / "solutions" / "10-exercise-cells.json"
-    tail = json.loads(path.read_text(encoding="utf-8"))
-    if notebook.exists() and any("".join(c["source"]).startswith("## Exercises") for c in cells(notebook)):
-        nb = cells(notebook)
-        tail = nb[next(i for i, c in enumerate(nb) if "".join(c["source"]).startswith("## Exercises")):]
-    assert "".join(tail[0]["source"]).startswith("## Exercises") and len(tail) == 1 + 3 * len(keys)
-    for k, key in enumerate(keys):
-        task, stub, call = tail[1 + 3 * k: 4 + 3 * k]
-        assert "".join(task["source"]).startswith(f"### {key} ·") and "Right within" in "".join(task["source"])
-        assert "".join(stub["source"]).startswith("answer = ...")
-        assert "".join(call["source"]) == f'ss.course.check("{key}", answer)'
-    solution = "\n".join("".join(c["source"]) for c in cells(
-        REPO / "notebooks" / "solutions" / "10-wheelset-solutions.ipynb") if c["cell_type"] == "code")
     for key in keys:
         assert f'assert ss.course.check("{key}", answer)' in solution
 

@@ -18,11 +18,11 @@ from .base import Exercise, array, number
 
 #: 2.1: S (m) on the centre line and the point (y, z) in its frame (m): where the left rail runs.
 PLACE_S = 20.0
-PLACE_YZ = (0.7175, 0.0)
+PLACE_YZ = (0.748034, 0.0)
 #: 2.2: S (m) on the centre line, in the transition, where C_H is wanted.
 CURVATURE_S = 11.0
 #: 2.3: the right rail's offset from the centre line in the canted plane (m; y points left).
-RIGHT_OFFSET = -0.7175
+RIGHT_OFFSET = -0.748034
 
 
 @lru_cache(maxsize=None)
@@ -79,16 +79,16 @@ def _length(answer):
                   mistakes=((c.length, "that is the centre line's length; the right rail is the inner rail "
                                        "of a right-hand curve"),
                             (2 * c.length - _right_length(), "that is the outer (left) rail: with y to the "
-                                                             "left, the right rail is at y = −0.7175 m")))
+                                                             "left, the right rail is at y = −0.748034 m")))
 
 
 EXERCISES = (
-    Exercise("2.1", "A point in the track frame", "Place the point (y, z) = (717.5 mm, 0) of the centre "
+    Exercise("2.1", "A point in the track frame", "Place the point (y, z) = (748.034 mm, 0) of the centre "
              "line's frame at S = 20 m in global coordinates: R(S) + A(S)·[0, y, z].", _place,
              "1 µm in each coordinate"),
     Exercise("2.2", "Curvature from the heading", "Find C_H at S = 11 m (in the transition) from the "
              "heading: a central difference of ψ(S), divided by cos θ.", _ch, "1e-6 1/m"),
-    Exercise("2.3", "How long is the right rail?", "Build the right rail from the centre line (717.5 mm to "
+    Exercise("2.3", "How long is the right rail?", "Build the right rail from the centre line (748.034 mm to "
              "the right in the canted plane) and add up chord lengths over the whole track.", _length,
              "1 mm", harder=True),
 )
