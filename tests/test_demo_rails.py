@@ -42,10 +42,11 @@ def test_right_is_the_complete_switch_and_left_the_mirrored_stock_rail(rails):
 def test_the_rails_are_one_gauge_apart(rails):
     # RailPair.by_gauge measures the gauge again, on the surfaces at the start; the demo track
     # was made with the gauge rule on the profile's spline (test_demo_track holds it to the 60E1
-    # arcs): by_gauge interpolates linearly between 401 points per segment, 0.18 mm apart in y,
-    # which on a gauge face steeper than 12:1 leaves it some 30 µm off per rail
+    # arcs, to 0.7 µm per rail): by_gauge brackets the face's crossing between samples and solves
+    # it on the surface's height, so the two agree to far below a micrometre (samples alone,
+    # 0.18 mm apart in y on a face steeper than 12:1, left it 28 µm off per rail)
     again = ss.RailPair.by_gauge(rails.left, rails.right)
-    assert again.spacing == pytest.approx(rails.spacing, abs=1.2e-4)
+    assert again.spacing == pytest.approx(rails.spacing, abs=1e-6)
     assert again.offset == pytest.approx(0.0, abs=1e-12)
 
 

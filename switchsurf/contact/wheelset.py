@@ -63,6 +63,7 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+from scipy import optimize
 
 from ..errors import DomainError
 from ..rotation import Rx, Rz
@@ -513,8 +514,21 @@ def gauge_point(surface, S, depth, side):
         zt = z[top] - depth
         w = (z[j] - zt) / (z[j] - z[i])
         if 0.0 <= w <= 1.0:
-            return float(y[j] + w * (y[i] - y[j]))
+            return _face_crossing(surface, S, y[j], y[i], zt, float(y[j] + w * (y[i] - y[j])))
     return float(y[j])
+
+
+def _face_crossing(surface, S, y_a, y_b, level, guess):
+    """Where the face between y_a and y_b crosses z = level: the root of the height there (to 1e-12 m),
+    or ``guess`` (the samples' linear interpolation) where the height does not bracket it (an undercut)."""
+    def f(y):
+        return float(surface.height(S, y)) - level
+
+    with np.errstate(invalid="ignore"):
+        fa, fb = f(y_a), f(y_b)
+    if np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0.0:
+        return float(optimize.brentq(f, y_a, y_b, xtol=1e-12))
+    return guess
 
 
 def _profile_points(surface, S, samples):
