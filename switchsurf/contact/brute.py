@@ -285,10 +285,16 @@ def _golden_s(pl, s_f, phi_e, width, seeds, tol, phi_max):
             h = (b - a) / (BAND_POINTS - 1)
             a, b = np.maximum(best - h, -phi_max), np.minimum(best + h, phi_max)
         g, ph = _parabola(PHf, G, kk)
-        return np.where(np.isfinite(g), g, np.inf).reshape(s.shape), ph.reshape(s.shape)
+        sample = (G[np.arange(kk.size), kk].reshape(s.shape), best)
+        return np.where(np.isfinite(g), g, np.inf).reshape(s.shape), ph.reshape(s.shape), sample
 
     s_best, _ = _zoom(lambda s: inner(s)[0], lo_s, hi_s, tol)
-    g_best, phi_best = (v[:, 0] for v in inner(s_best[:, None]))
+    _, phi_par, (g_sample, phi_sample) = inner(s_best[:, None])
+    # what is reported is evaluated: the parabola's vertex, or the lowest sample where that is lower
+    g_par = _gap(pl, s_best, phi_par[:, 0])
+    par = g_par <= g_sample[:, 0]
+    g_best = np.where(par, g_par, g_sample[:, 0])
+    phi_best = np.where(par, phi_par[:, 0], phi_sample[:, 0])
     # the seed itself competes (a minimum at the grid point, or a bracket whose trials all missed the rail)
     g_seed = _gap(pl, s_f[i], phi_e[i])
     seed_better = g_seed < g_best
