@@ -44,6 +44,8 @@ __all__ = ["first_touch_brute", "valley_depths", "BAND_POINTS", "ZOOM_POINTS"]
 
 #: Angles sampled on each fine grid point's circle, evenly over its band.
 BAND_POINTS = 17
+#: Zooming grids in φ on each circle of step 3 (and at the rail's edges in step 2): 0.03 µm in x.
+INNER_LEVELS = 5
 #: Points of each zooming grid in s (step 3).
 ZOOM_POINTS = 21
 
@@ -217,7 +219,30 @@ def _envelope(pl, ds, dx, ds_fine, phi_max, s_lo, s_hi):
         centre[rows] = np.where(at_lo, centre[rows] - half[rows], np.where(at_hi, centre[rows] + half[rows],
                                                                           centre[rows]))
         rows = rows[at_lo | at_hi]
+    _edges(pl, s_f, e, phi_e, width, phi_max)
     return s_f, e, phi_e, width
+
+
+def _edges(pl, s_f, e, phi_e, width, phi_max):
+    """Where the lowest sample of a band lies next to a point with no rail (the circle's lowest point over the
+    rail is at the rail's edge), zoom onto the edge: ``INNER_LEVELS`` grids of ``BAND_POINTS`` (in place)."""
+    t = np.linspace(0.0, 1.0, BAND_POINTS)
+    lo = np.clip(phi_e - width, -phi_max, phi_max)
+    hi = np.clip(phi_e + width, -phi_max, phi_max)
+    ok = np.isfinite(e)
+    rows = np.flatnonzero(ok & ~(np.isfinite(_gap(pl, s_f, lo)) & np.isfinite(_gap(pl, s_f, hi))))
+    a, b = lo[rows], hi[rows]
+    for _ in range(INNER_LEVELS):
+        if rows.size == 0:
+            return
+        PH = a[:, None] + t[None, :] * (b - a)[:, None]
+        G = _gap(pl, np.repeat(s_f[rows], BAND_POINTS), PH.ravel()).reshape(PH.shape)
+        k = np.argmin(G, axis=1)
+        g = G[np.arange(k.size), k]
+        better = g < e[rows]
+        e[rows[better]], phi_e[rows[better]] = g[better], PH[np.arange(k.size), k][better]
+        h = (b - a) / (BAND_POINTS - 1)
+        a, b = np.maximum(phi_e[rows] - h, -phi_max), np.minimum(phi_e[rows] + h, phi_max)
 
 
 def _parabola(PH, G, k):
@@ -276,7 +301,7 @@ def _golden_s(pl, s_f, phi_e, width, seeds, tol, phi_max):
         k, m = s.shape
         a = np.broadcast_to(lo_p[:, None], s.shape)
         b = np.broadcast_to(hi_p[:, None], s.shape)
-        for _ in range(2):
+        for _ in range(INNER_LEVELS):
             PH = a[..., None] + t * (b - a)[..., None]
             G = _gap(pl, np.repeat(s.ravel(), BAND_POINTS), PH.ravel()).reshape(-1, BAND_POINTS)
             kk = np.argmin(G, axis=1)

@@ -117,6 +117,10 @@ COARSE_STEPS = 3
 #: Slack (m) on the coarse pass's values when choosing what to refine: its locus solve takes at most a
 #: few steps, so its gaps are upper bounds good to a few µm where it matters.
 COARSE_MARGIN = 1e-4
+#: Parts into which the fine pass splits a coarse interval where g may be low (1.5 mm / 15 = 0.1 mm).
+FINE_SPLIT = 15
+#: The fine pass's locus solves: steps at most (they start from their neighbours' angles).
+FINE_STEPS = 4
 #: Profile points searched reach this far (m) beyond the rail's sampled lateral extent.
 LATERAL_MARGIN = 0.005
 #: Points per segment (part) sampled for the rail's lateral extent.
@@ -246,7 +250,53 @@ def _coarse_pass(pl, query):
     if not np.all(valid.any(axis=1)):
         i = int(np.argmin(valid.any(axis=1)))
         raise _never_meets(pl.wheel, query, i, y_lo[i], y_hi[i])
-    return CoarseGap(s_grid, G, D, PH, valid, np.where(valid, G, np.inf).min(axis=1))
+    s_all = np.broadcast_to(s_grid, (n, M))
+    return _fine_pass(pl, CoarseGap(s_all, G, D, PH, valid, np.where(valid, G, np.inf).min(axis=1)), query.near)
+
+
+def _fine_pass(pl, coarse, near):
+    """Step 1b: the coarse grid refined to ``FINE_SPLIT`` parts in every interval where g may come within
+    ``near`` of the lowest point; a ``CoarseGap`` whose grid differs per position (padded with NaN).
+
+    An interval [a, b] is refined when min(g(a), g(b)) − (b − a)(|g′(a)| + |g′(b)|)/4 is within ``near``
+    (and ``COARSE_MARGIN``) of the lowest grid value, or when the rail begins or ends inside it: on a
+    measured or worn profile a dip of g can be narrower than the coarse spacing (a noisy, steep gauge
+    face), and so can the run of rail at its end. The new points' loci start from their ends' angles.
+    """
+    s, G, D, PH, valid, lowest = coarse
+    n, M = G.shape
+    h = s[:, 1:] - s[:, :-1]
+    g0, g1 = np.where(valid, G, np.inf)[:, :-1], np.where(valid, G, np.inf)[:, 1:]
+    d0, d1 = np.where(valid, np.abs(D), 0.0)[:, :-1], np.where(valid, np.abs(D), 0.0)[:, 1:]
+    lb = np.minimum(g0, g1) - 0.25 * h * (d0 + d1)
+    edge = valid[:, :-1] != valid[:, 1:]
+    pick = (lb <= lowest[:, None] + near + COARSE_MARGIN) & (valid[:, :-1] | valid[:, 1:])
+    P, I = np.nonzero(pick | (edge & (np.minimum(g0, g1) <= lowest[:, None] + near + COARSE_MARGIN)))
+    if P.size == 0:
+        return coarse
+    w = np.arange(1, FINE_SPLIT) / FINE_SPLIT
+    Pf = np.repeat(P, w.size)
+    Sf = (s[P, I][:, None] + w[None, :] * h[P, I][:, None]).ravel()
+    pa, pb = PH[P, I], PH[P, I + 1]
+    pa, pb = np.where(np.isfinite(pa), pa, pb), np.where(np.isfinite(pb), pb, pa)
+    phi0 = (pa[:, None] + w[None, :] * (pb - pa)[:, None]).ravel()
+    g = pl.points(Pf, Sf)
+    r = solve_locus(pl, Pf, g, phi0, COARSE_TOL_PHI, maxit=FINE_STEPS)
+    ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
+    # merge, per position in increasing s: the coarse columns and the new points, padded at the end
+    Pm = np.concatenate([np.repeat(np.arange(n), M), Pf])
+    Sm = np.concatenate([s.ravel(), Sf])
+    order = np.lexsort((Sm, Pm))
+    Pm = Pm[order]
+    counts = np.bincount(Pm, minlength=n)
+    col = np.arange(Pm.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    Mn = int(counts.max())
+    out = [np.full((n, Mn), np.nan) for _ in range(4)]
+    for dst, a, b in zip(out, (s, G, D, PH), (Sf, np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan),
+                                               np.where(ok, r.phi, np.nan))):
+        dst[Pm, col] = np.concatenate([a.ravel(), b])[order]
+    valid_n = np.isfinite(out[1]) & np.isfinite(out[2])
+    return CoarseGap(out[0], out[1], out[2], out[3], valid_n, np.where(valid_n, out[1], np.inf).min(axis=1))
 
 
 def _never_meets(wheel, query, i, y_lo, y_hi):
@@ -284,7 +334,7 @@ def _candidates(pl, coarse, near):
     ph, ih = np.nonzero(hid)
     stuck = None
     if ph.size:
-        hidden, stuck = _hidden_minima(pl, ph, coarse.s[ih], coarse.s[ih + 1], coarse.phi[ph, ih],
+        hidden, stuck = _hidden_minima(pl, ph, coarse.s[ph, ih], coarse.s[ph, ih + 1], coarse.phi[ph, ih],
                                        coarse.phi[ph, ih + 1])
         brackets = Brackets.join(brackets, hidden)
     if brackets.p.size:
@@ -297,7 +347,7 @@ def _candidates(pl, coarse, near):
     # the lowest sample always competes (a flat, degenerate minimum has no sign change)
     n = coarse.G.shape[0]
     jmin = np.argmin(np.where(valid, G, np.inf), axis=1)
-    groups.append(_group(np.arange(n), coarse.s[jmin], coarse.phi[np.arange(n), jmin], sample=True))
+    groups.append(_group(np.arange(n), coarse.s[np.arange(n), jmin], coarse.phi[np.arange(n), jmin], sample=True))
     return Candidates.by_position(*groups)
 
 
@@ -309,7 +359,7 @@ def _group(p, s, phi, sample=False):
 def _sign_change_brackets(coarse, sc, near):
     """The grid intervals where g′ changes sign from − to + and g may fall within ``near`` of the lowest."""
     pp, ii = np.nonzero(sc)
-    s0, s1 = coarse.s[ii], coarse.s[ii + 1]
+    s0, s1 = coarse.s[pp, ii], coarse.s[pp, ii + 1]
     g0, g1 = coarse.G[pp, ii], coarse.G[pp, ii + 1]
     d0, d1 = coarse.D[pp, ii], coarse.D[pp, ii + 1]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -332,12 +382,12 @@ def _run_ends(pl, coarse, near):
     (q0, j0), (q1, j1) = np.nonzero(start & low), np.nonzero(stop & low)
     q, j = np.concatenate([q0, q1]), np.concatenate([j0, j1])
     kind = np.concatenate([np.full(q0.size, -1), np.full(q1.size, 1)])
-    at_profile_end = ((kind == -1) & (j == 0)) | ((kind == 1) & (j == M - 1))
-    s_end = coarse.s[j].copy()
+    s_end = coarse.s[q, j].copy()
+    at_profile_end = ((kind == -1) & (s_end <= 0.0)) | ((kind == 1) & (s_end >= pl.wheel.length))
     phi_end = coarse.phi[q, j].copy()
     e = np.flatnonzero(~at_profile_end)
     if e.size:
-        s_end[e], phi_end[e] = _find_edge(pl, q[e], s_end[e], coarse.s[j[e] + kind[e]], phi_end[e])
+        s_end[e], phi_end[e] = _find_edge(pl, q[e], s_end[e], coarse.s[q[e], j[e] + kind[e]], phi_end[e])
     return _group(q, s_end, phi_end)
 
 
@@ -462,7 +512,21 @@ def _within_near(cands, G, n, near):
     return lists, g_mins
 
 
-def _ridges(pl, lists, s, phi, G):
+def _grid_ridge(coarse, P, sa, sb):
+    """Highest g of the grid strictly between arc lengths sa and sb at positions P (k,); +inf where a grid
+    point there has no rail under its circle (a padding point, beyond the grid, counts for nothing)."""
+    lo, hi = np.minimum(sa, sb), np.maximum(sa, sb)
+    out = np.full(P.size, -np.inf)
+    for c0 in range(0, P.size, 512):                      # (pairs × grid points) in chunks
+        q = slice(c0, c0 + 512)
+        s = coarse.s[P[q]]
+        between = (s > lo[q, None]) & (s < hi[q, None])
+        g = np.where(coarse.valid[P[q]], coarse.G[P[q]], np.inf)
+        out[q] = np.max(np.where(between, g, -np.inf), axis=1)
+    return out
+
+
+def _ridges(pl, coarse, lists, s, phi, G):
     """Highest locus gap between every two candidates of a position: a dict {(k1, k2): g_max}, both orders.
 
     The locus g(s) is solved at ``RIDGE_POINTS`` points evenly between the
@@ -484,17 +548,17 @@ def _ridges(pl, lists, s, phi, G):
     pp = np.repeat(P, RIDGE_POINTS)
     r = solve_locus(pl, pp, pl.points(pp, sw.ravel()), phi0.ravel(), COARSE_TOL_PHI, maxit=RIDGE_STEPS)
     g = np.where(r.valid & np.isfinite(r.G), r.G, np.inf).reshape(sw.shape)
-    top = np.maximum(g.max(axis=1), np.maximum(G[A], G[B]))
+    top = np.maximum(np.maximum(g.max(axis=1), _grid_ridge(coarse, P, s[A], s[B])), np.maximum(G[A], G[B]))
     for a, b, v in zip(A.tolist(), B.tolist(), top.tolist()):
         out[a, b] = out[b, a] = v
     return out
 
 
-def _touches(pl, query, cands, final):
+def _touches(pl, query, coarse, cands, final):
     """Step 4: the FirstTouch of each position: its minima within ``near``, shoulders of deeper ones dropped."""
     G = final.locus.G
     lists, g_mins = _within_near(cands, G, query.size, query.near)
-    ridge = _ridges(pl, lists, cands.s, final.locus.phi, G)
+    ridge = _ridges(pl, coarse, lists, cands.s, final.locus.phi, G)
     touches = []
     for i, kept in enumerate(lists):
         chosen = []
@@ -514,7 +578,7 @@ def _search(surface, wheel, query):
     pl = Placement(surface, wheel, query)
     coarse = _coarse_pass(pl, query)
     cands = _candidates(pl, coarse, query.near)
-    return _touches(pl, query, cands, _finalists(pl, cands))
+    return _touches(pl, query, coarse, cands, _finalists(pl, cands))
 
 
 # ====================================================================== public
