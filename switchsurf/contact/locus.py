@@ -32,7 +32,7 @@ import numpy as np
 from .placement import take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
-           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS"]
+           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -46,6 +46,14 @@ OFF_CENTRE_STARTS = (0.03, -0.03, 0.1, -0.1)
 REFINE_TOL_G = 1e-12
 #: Regula falsi steps of :func:`refine_brackets` at most.
 REFINE_STEPS = 60
+#: |∂G/∂φ| (m/rad) above which a solve that stopped lies at the rail's edge (converged ones: below 1e-7).
+EDGE_F = 1e-6
+#: Step (m) in s of the central differences for the slope of g along the rail's edge.
+EDGE_DS = 1e-7
+#: Angles (rad) tried either side of a start with no rail, in turn, by a solve with ``edge``.
+NEARBY_STARTS = (1e-5, 1e-4, 1e-3, 1e-2)
+#: How far inside the rail (rad) the solves of those differences start: the first, then the second.
+EDGE_INSETS = (1e-4, 1e-6)
 
 
 class Locus(NamedTuple):
@@ -89,7 +97,7 @@ class Locus(NamedTuple):
     take = take_pairs
 
 
-def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True):
+def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=False):
     """φ*(s) with ∂G/∂φ = 0 for each pair, by bracketed Newton–secant (module docstring).
 
     Parameters
@@ -108,6 +116,12 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True):
     multistart : bool
         Where there is no rail at the start, try ``OFF_CENTRE_STARTS`` ahead
         and behind (a nose that begins ahead of the wheel centre).
+    edge : bool
+        Where the circle's lowest point over the rail lies at the rail's edge
+        (∂G/∂φ above ``EDGE_F`` when the solve stops: the rail ends, or
+        begins, on the circle), give as ``Gs`` the slope of g(s) along that
+        edge, by central differences of two more solves ``EDGE_DS`` either
+        side (the envelope theorem does not hold at a bound).
 
     Returns
     -------
@@ -117,10 +131,58 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True):
     phi = np.clip(phi0, lo, hi)
     values = pl.evaluate(p, g, phi)
     ok = np.isfinite(values.F) & np.isfinite(values.G) & (lo <= hi)
+    if edge and not np.all(ok):
+        _start_nearby(pl, p, g, lo, hi, phi, values, ok)
     if multistart and not np.all(ok):
         _start_off_centre(pl, p, g, lo, hi, phi, values, ok)
     _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit)
+    if edge:
+        _edge_slopes(pl, p, g, phi, values, ok, tol, maxit)
     return Locus(phi, *values, valid=ok)
+
+
+def _edge_slopes(pl, p, g, phi, values, ok, tol, maxit):
+    """Where a solve stopped at the rail's edge, its ``Gs`` made the slope of g along the edge (in place)."""
+    e = np.flatnonzero(ok & (np.abs(values.F) > EDGE_F))
+    if e.size == 0:
+        return
+    k = e.size
+    pe = np.concatenate([p[e], p[e]])
+    se = np.clip(np.concatenate([g.s[e] - EDGE_DS, g.s[e] + EDGE_DS]), 0.0, pl.wheel.length)
+    ge = pl.points(pe, se)
+    # each starts a little inside the rail (G rises away from the edge: the sign of F), the nearer start if needed
+    back = np.concatenate([np.sign(values.F[e])] * 2)
+    r = None
+    for inset in EDGE_INSETS:
+        trial = solve_locus(pl, pe, ge, np.concatenate([phi[e], phi[e]]) + back * inset, tol, maxit,
+                            multistart=False)
+        if r is None:
+            r = trial
+        else:
+            redo = ~r.valid & trial.valid
+            r = Locus(*(np.where(redo[(...,) + (None,) * (a.ndim - 1)], b, a) for a, b in zip(r, trial)))
+    fin = r.valid[:k] & r.valid[k:] & np.isfinite(r.G[:k]) & np.isfinite(r.G[k:]) & (se[k:] > se[:k])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fd = (r.G[k:] - r.G[:k]) / (se[k:] - se[:k])
+    values.Gs[e] = np.where(fin, fd, values.Gs[e])
+
+
+def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
+    """Where there is no rail at the start (just beyond the rail's edge), start ``NEARBY_STARTS`` either side."""
+    for d in NEARBY_STARTS:
+        for sign in (1.0, -1.0):
+            miss = np.flatnonzero(~ok & (lo <= hi))
+            if miss.size == 0:
+                return
+            gm = g.take(miss)
+            ph = np.clip(phi[miss] + sign * d, lo[miss], hi[miss])
+            e = pl.evaluate(p[miss], gm, ph)
+            good = np.isfinite(e.F) & np.isfinite(e.G)
+            j = miss[good]
+            phi[j] = ph[good]
+            for mine, new in zip(values, e):
+                mine[j] = new[good]
+            ok[j] = True
 
 
 def _start_off_centre(pl, p, g, lo, hi, phi, values, ok):
@@ -313,7 +375,7 @@ def refine_brackets(pl, brackets, tol_s=TOL_S, tol_phi=TOL_PHI):
         s_new = np.where(bad, 0.5 * (A + B), s_new)
         w = (s_new - A) / (B - A)
         phi0 = (1 - w) * pa[active] + w * pb[active]
-        r = solve_locus(pl, p[active], pl.points(p[active], s_new), phi0, tol_phi, multistart=False)
+        r = solve_locus(pl, p[active], pl.points(p[active], s_new), phi0, tol_phi, multistart=False, edge=True)
         d, gv = r.Gs, r.G
         fin = r.valid & np.isfinite(d) & np.isfinite(gv)
         k = active

@@ -100,7 +100,7 @@ import numpy as np
 
 from ..progress import as_progress
 from ..validate import count
-from .locus import TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
+from .locus import EDGE_F, TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
 from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, WheelTangents, check_query,
                         rail_height)
 from .results import Contact, ContactScan, FirstTouch
@@ -296,7 +296,28 @@ def _fine_pass(pl, coarse, near):
                                                np.where(ok, r.phi, np.nan))):
         dst[Pm, col] = np.concatenate([a.ravel(), b])[order]
     valid_n = np.isfinite(out[1]) & np.isfinite(out[2])
-    return CoarseGap(out[0], out[1], out[2], out[3], valid_n, np.where(valid_n, out[1], np.inf).min(axis=1))
+    low = np.where(valid_n, out[1], np.inf).min(axis=1)
+    _at_edges(pl, out, valid_n, low, near)
+    return CoarseGap(out[0], out[1], out[2], out[3], valid_n, low)
+
+
+def _at_edges(pl, grid, valid, low, near):
+    """Grid points within ``near`` whose loose solve stopped short of ∂G/∂φ = 0 (the rail's edge crosses the
+    circle, or the solve is not done yet) solved tightly, with the slope of g along the edge there (in place:
+    ``grid`` = [s, G, D, φ] of shape (n, M))."""
+    s, G, D, PH = grid
+    P, J = np.nonzero(valid & (G <= low[:, None] + near + COARSE_MARGIN))
+    if P.size == 0:
+        return
+    g = pl.points(P, s[P, J])
+    F = pl.evaluate(P, g, PH[P, J]).F
+    e = np.flatnonzero(np.abs(F) > EDGE_F)
+    if e.size == 0:
+        return
+    P, J = P[e], J[e]
+    r = solve_locus(pl, P, g.take(e), PH[P, J], TOL_PHI, multistart=False, edge=True)
+    ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
+    G[P[ok], J[ok]], D[P[ok], J[ok]], PH[P[ok], J[ok]] = r.G[ok], r.Gs[ok], r.phi[ok]
 
 
 def _never_meets(wheel, query, i, y_lo, y_hi):
@@ -410,7 +431,7 @@ def _hidden_minima(pl, p, a, b, pa, pb):
     shrinking after ``HIDDEN_STEPS`` trials.
     """
     def solve(q, s, phi0):
-        r = solve_locus(pl, q, pl.points(q, s), phi0, TOL_PHI, multistart=False)
+        r = solve_locus(pl, q, pl.points(q, s), phi0, TOL_PHI, multistart=False, edge=True)
         ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
         return np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan), r.phi
 
