@@ -32,7 +32,7 @@ import numpy as np
 from .placement import take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
-           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS"]
+           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI", "EDGE_INSETS", "NEARBY_STARTS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -49,11 +49,14 @@ REFINE_STEPS = 60
 #: |∂G/∂φ| (m/rad) above which a solve that stopped lies at the rail's edge (converged ones: below 1e-7).
 EDGE_F = 1e-6
 #: Step (m) in s of the central differences for the slope of g along the rail's edge.
-EDGE_DS = 1e-7
+EDGE_DS = 1e-6
+#: Their solves' tolerance (rad) at least: the edge found to 1e-9 rad moves g by ~1e-11 m, 1e-5 of the
+#: differences' step.
+EDGE_TOL_PHI = 1e-9
 #: Angles (rad) tried either side of a start with no rail, in turn, by a solve with ``edge``.
 NEARBY_STARTS = (1e-5, 1e-4, 1e-3, 1e-2)
 #: How far inside the rail (rad) the solves of those differences start: the first, then the second.
-EDGE_INSETS = (1e-4, 1e-6)
+EDGE_INSETS = (1e-4, 1e-3, 1e-2, 1e-6)
 
 
 class Locus(NamedTuple):
@@ -152,15 +155,17 @@ def _edge_slopes(pl, p, g, phi, values, ok, tol, maxit):
     ge = pl.points(pe, se)
     # each starts a little inside the rail (G rises away from the edge: the sign of F), the nearer start if needed
     back = np.concatenate([np.sign(values.F[e])] * 2)
-    r = None
-    for inset in EDGE_INSETS:
-        trial = solve_locus(pl, pe, ge, np.concatenate([phi[e], phi[e]]) + back * inset, tol, maxit,
+    start = np.concatenate([phi[e], phi[e]])
+    tol_e = max(tol, EDGE_TOL_PHI)
+    r = solve_locus(pl, pe, ge, start + back * EDGE_INSETS[0], tol_e, maxit, multistart=False)
+    for inset in EDGE_INSETS[1:]:
+        redo = np.flatnonzero(~r.valid)
+        if redo.size == 0:
+            break
+        trial = solve_locus(pl, pe[redo], ge.take(redo), start[redo] + back[redo] * inset, tol_e, maxit,
                             multistart=False)
-        if r is None:
-            r = trial
-        else:
-            redo = ~r.valid & trial.valid
-            r = Locus(*(np.where(redo[(...,) + (None,) * (a.ndim - 1)], b, a) for a, b in zip(r, trial)))
+        for mine, new in zip(r, trial):
+            mine[redo] = new
     fin = r.valid[:k] & r.valid[k:] & np.isfinite(r.G[:k]) & np.isfinite(r.G[k:]) & (se[k:] > se[:k])
     with np.errstate(divide="ignore", invalid="ignore"):
         fd = (r.G[k:] - r.G[:k]) / (se[k:] - se[:k])

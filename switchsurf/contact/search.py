@@ -120,7 +120,7 @@ COARSE_MARGIN = 1e-4
 #: Parts into which the fine pass splits a coarse interval where g may be low (1.5 mm / 15 = 0.1 mm).
 FINE_SPLIT = 15
 #: The fine pass's locus solves: steps at most (they start from their neighbours' angles).
-FINE_STEPS = 4
+FINE_STEPS = 2
 #: Profile points searched reach this far (m) beyond the rail's sampled lateral extent.
 LATERAL_MARGIN = 0.005
 #: Points per segment (part) sampled for the rail's lateral extent.
@@ -550,13 +550,17 @@ def _grid_ridge(coarse, P, sa, sb):
 def _ridges(pl, coarse, lists, s, phi, G):
     """Highest locus gap between every two candidates of a position: a dict {(k1, k2): g_max}, both orders.
 
-    The locus g(s) is solved at ``RIDGE_POINTS`` points evenly between the
-    two candidates' arc lengths (to ``COARSE_TOL_PHI`` or in ``RIDGE_STEPS``
-    steps: an upper bound, nm from the truth, for a threshold of µm); a point
-    whose circle has no rail counts as an infinitely high ridge (two rails, or
-    two parts, with no rail between).
+    Between neighbours along the profile (candidates ordered by arc length)
+    the locus g(s) is solved at ``RIDGE_POINTS`` points evenly between their
+    arc lengths (to ``COARSE_TOL_PHI`` or in ``RIDGE_STEPS`` steps: an upper
+    bound, nm from the truth, for a threshold of µm), and the grid's points
+    between them are read (``_grid_ridge``); a point whose circle has no rail
+    counts as an infinitely high ridge (two rails, or two parts, with no rail
+    between). The ridge between two candidates further apart is the highest
+    of the neighbours' ridges between them.
     """
-    pairs = [(i, a, b) for i, kept in enumerate(lists) for j, a in enumerate(kept) for b in kept[j + 1:]]
+    ordered = [sorted(kept, key=lambda k: s[k]) for kept in lists]
+    pairs = [(i, a, b) for i, kept in enumerate(ordered) for a, b in zip(kept[:-1], kept[1:])]
     out = {}
     if not pairs:
         return out
@@ -570,8 +574,13 @@ def _ridges(pl, coarse, lists, s, phi, G):
     r = solve_locus(pl, pp, pl.points(pp, sw.ravel()), phi0.ravel(), COARSE_TOL_PHI, maxit=RIDGE_STEPS)
     g = np.where(r.valid & np.isfinite(r.G), r.G, np.inf).reshape(sw.shape)
     top = np.maximum(np.maximum(g.max(axis=1), _grid_ridge(coarse, P, s[A], s[B])), np.maximum(G[A], G[B]))
-    for a, b, v in zip(A.tolist(), B.tolist(), top.tolist()):
-        out[a, b] = out[b, a] = v
+    step = dict(zip(zip(A.tolist(), B.tolist()), top.tolist()))
+    for kept in ordered:
+        for i, a in enumerate(kept):
+            v = -np.inf
+            for b0, b in zip(kept[i:-1], kept[i + 1:]):
+                v = max(v, step[b0, b])
+                out[a, b] = out[b, a] = v
     return out
 
 
