@@ -8,11 +8,12 @@ transfer positions too).
    ``uk_interrupt_v2.slcs`` (20 slices, 11 features, interruptions), at
    positions spread over the whole S range and lateral shifts of −3, 0 and
    +3 mm. Goal: >= 200 positions per second at 0.5 µm accuracy in dz.
-2. Baseline: ``first_touch_brute`` — every point of a 1 mm × 4 mm mesh of
-   the wheel's lower surface, then a derivative-free compass search around
-   every mesh minimum — on a subset of the same positions, with its final
-   stencil (20 µm) chosen so that its dz is good to 0.5 µm as well; the
-   two agree on every compared position (printed).
+2. Baseline: ``first_touch_brute`` — a 1 mm × 4 mm mesh of the wheel's
+   lower surface for where to look, the envelope min_φ G on a 10 µm grid of
+   profile points, each of its minima refined by derivative-free zooming
+   grids — on a subset of the same positions, its zooms stopped at 20 µm
+   (dz good to 0.5 µm as well); the two agree on every compared position
+   (printed).
 3. The share of the locus search's time spent in the surface's
    ``height(S, y, gradient=True)`` (timed from outside: the search is run on
    a :class:`TimedHeight` that hands every call on to the surface and clocks
@@ -27,6 +28,13 @@ transfer positions too).
    Goals: parts mode <= 4× the baseline, thesis mode <= 1.5× (its
    ``evaluate`` — point, tangents, normal — >= 2× faster than the baseline:
    ``bench_surface.py``).
+
+5. ``first_touch`` on every rail × wheel of the shared measured set
+   (``tests/test_contact_measured.py``: worn, noisy, undercut and z-up
+   profiles, a guard rail), shifts −16 .. +8 mm, with and without roll and
+   yaw: ms per position for single calls and for ``contact_scan``, against
+   ``first_touch_brute`` (the 10 µm grid the tests hold it to). Goal:
+   <= 20 ms per position. ``--measured`` runs this section only.
 
 Timings are the best of interleaved repetitions (``_timing``), so a busy
 machine slows the search and its baseline alike.
@@ -43,7 +51,7 @@ import warnings
 import numpy as np
 
 import switchsurf as ss
-from switchsurf.contact import contact_scan, read_wheel
+from switchsurf.contact import contact_scan, first_touch, read_wheel
 from switchsurf.contact.brute import first_touch_brute
 
 from _timing import best_interleaved, machine
@@ -114,7 +122,7 @@ def speed(quick):
           f"y = -3, 0, +3 mm): {t_locus:.3f} s -> {rate:.0f} positions/s; goal >= 200 -> "
           f"{'met' if rate >= 200 else 'NOT met'}")
     print(f"   contacts per position: {np.bincount(r.n_contacts).tolist()} (index = count)")
-    print(f"2. baseline first_touch_brute (1 mm x 4 mm mesh + compass search to 20 um), {n_brute} of the "
+    print(f"2. baseline first_touch_brute (10 um envelope grid, zooms to 20 um), {n_brute} of the "
           f"positions: {t_brute / n_brute * 1e3:.1f} ms each -> {rate_b:.1f} positions/s; ratio locus / brute = "
           f"{rate / rate_b:.0f}")
     print(f"   dz locus - brute on those positions: max |diff| = {np.abs(diff).max() * 1e9:.2f} nm "
@@ -255,14 +263,58 @@ def heights(quick):
               f"{t_b / S.size * 1e6:.2f} us/point; ratio {t_h / t_b:.2f} {goal}")
 
 
+def measured(quick):
+    """5. first_touch on every measured rail × wheel (tests/test_contact_measured.py), against the brute force."""
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+    import test_contact_measured as tm
+
+    ys = [-0.012, 0.0] if quick else [-0.016, -0.008, 0.0, 0.008]
+    cases = [(rail, wheel) for rail in tm.RAILS for wheel in tm.WHEELS]
+    single, scanned, brute = [], [], []
+    for rail, wheel in cases:
+        surf, w, y0 = tm.case(rail, wheel)
+        first_touch(surf, w, tm.S0, y0)                          # the surface's lookup tables, once
+        for roll, yaw in tm.ROTATIONS:
+            kw = dict(roll=roll, yaw=yaw, pivot_y=0.75 - y0 if (roll or yaw) else None)
+            Y = y0 + np.array(ys)
+
+            def one():
+                for v in Y:
+                    first_touch(surf, w, tm.S0, v, **kw)
+
+            def scan():
+                contact_scan(surf, w, S=tm.S0, y=Y, **kw)
+
+            def slow():
+                first_touch_brute(surf, w, tm.S0, Y[0], **kw)
+
+            t1, t2, tb = best_interleaved([one, scan, slow], 1 if quick else 2)
+            single.append(t1 / Y.size)
+            scanned.append(t2 / Y.size)
+            brute.append(tb)
+    single, scanned, brute = (np.array(v) * 1e3 for v in (single, scanned, brute))
+    print(f"\n5. first_touch on the measured set ({len(cases)} rail x wheel pairs x {len(tm.ROTATIONS)} rotations x "
+          f"{len(ys)} shifts), ms per position:")
+    print(f"   single first_touch calls: mean {single.mean():.1f}, median {np.median(single):.1f}, worst pair "
+          f"{single.max():.1f}; goal <= 20 -> {'met' if single.mean() <= 20 else 'NOT met'} (mean)")
+    print(f"   contact_scan over the shifts: mean {scanned.mean():.1f}, worst pair {scanned.max():.1f}")
+    print(f"   baseline first_touch_brute (10 um grid): mean {brute.mean():.0f} ms; ratio brute / single "
+          f"first_touch = {brute.mean() / single.mean():.0f}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--accuracy", action="store_true", help="also the closed-form, CONTACT and transfer numbers")
+    ap.add_argument("--measured", action="store_true", help="only the measured profiles (section 5)")
     args = ap.parse_args()
     print(machine())
+    if args.measured:
+        measured(args.quick)
+        return
     speed(args.quick)
     heights(args.quick)
+    measured(args.quick)
     if args.accuracy:
         accuracy()
         transfers()

@@ -43,7 +43,16 @@ Each step is a function of its own, passing small records
    (3) steps (enough to find the minima; g is then an upper bound good to µm
    where it matters); a point whose circle has no rail at its bottom is
    tried ahead and behind (a nose that begins ahead of the wheel), else left
-   out.
+   out. Then ``_fine_pass``: every interval where g may come within
+   ``near`` of the lowest point (its lower end less a quarter of its width
+   times its end slopes), or where the rail begins or ends, is split into
+   ``FINE_SPLIT`` (15) parts, 0.1 mm: on worn, noisy and steep measured
+   faces g has dips narrower than the coarse spacing, and ripples of the
+   profile points a mm apart. The grid then differs per position (padded).
+   ``_at_edges``: grid points near the lowest whose circle's lowest point
+   over the rail is the rail's edge (∂G/∂φ ≠ 0 where the solve stops: a
+   yawed wheel over the end of a rail profile) are solved tightly, with
+   the slope of g along the edge (``solve_locus(edge=True)``).
 2. ``_candidates`` — every sign change of g′ from − to + between
    neighbouring points brackets a local minimum, and so does a run end where
    g falls towards the end (profile end, or where the rail ends). The two
@@ -57,7 +66,8 @@ Each step is a function of its own, passing small records
    minimum) until its end slopes change sign.
 3. Refinement (:func:`~switchsurf.contact.locus.refine_brackets`): Illinois
    regula falsi on g′(s) = 0 inside the bracket, each step with a tight locus
-   solve (|Δφ| < ``TOL_PHI`` = 1e-11), until the bracket is narrower than
+   solve (|Δφ| < ``TOL_PHI`` = 1e-11; at the rail's edge g′ is its slope
+   along the edge), until the bracket is narrower than
    ``TOL_S`` (1e-9 m) or the tangents at its ends show that g cannot fall
    more than 1e-12 m below the best point: a true stationary point of G in
    both s and φ (or the crease where g′ jumps). A bracket at a rail end is
@@ -66,9 +76,11 @@ Each step is a function of its own, passing small records
    is not lost.
 4. ``_finalists`` solves every candidate's locus tightly;
    ``_touches`` keeps, of the minima within ``near``, deepest first,
-   those whose locus gap on the way to every deeper contact (sampled at
-   ``RIDGE_POINTS`` (15) points between them, ``_ridges``) rises by at
-   least ``SEPARATION`` (module docstring, above).
+   those whose locus gap on the way to every deeper contact rises by at
+   least ``SEPARATION`` (module docstring, above): the ridge between
+   neighbouring candidates is the highest of ``RIDGE_POINTS`` (15) points
+   solved between them and of the grid's points there (``_ridges``); between
+   two further apart, the highest of the neighbours' ridges between them.
 
 The rail height and its gradient come from one function, :func:`rail_height`,
 built on the surfaces' public ``height(S, y, gradient=True)``. The only other
@@ -77,6 +89,12 @@ read of the surface is its lateral extent near each position (sampled with
 
 Limits
 ------
+- Dips of g narrower than the fine pass's 0.1 mm, and the coarse pass's
+  intervals that it does not refine (g surely more than ``near`` above the
+  lowest at both ends, by their slopes), are not searched. Held to the
+  brute force (:mod:`~switchsurf.contact.brute`, a 10 µm grid) on every
+  measured rail × wheel of the shared set (``tests/test_contact_measured.py``,
+  ``scripts/contact_sweep.py``).
 - One locus branch per profile point: if a wheel circle meets a rail that
   rises so sharply along x (curvature in x above the wheel's, 1/ρ) that the
   circle has two separate low points, the one the iteration reaches from
@@ -143,10 +161,12 @@ RIDGE_STEPS = 10
 
 
 class CoarseGap(NamedTuple):
-    """Step 1: the locus gap g and its slope g′ on the coarse grid, n positions × M profile points.
+    """Step 1: the locus gap g and its slope g′ on the grid, n positions × M profile points.
 
-    ``s`` the grid (M,); ``G``, ``D`` (g′), ``phi`` (φ*), shape (n, M), NaN
-    where the point was not searched or its circle has no rail; ``valid``
+    ``s`` the grid of each position (n, M), increasing, NaN-padded at the end
+    (the fine pass adds different points per position); ``G``, ``D`` (g′),
+    ``phi`` (φ*), shape (n, M), NaN where the point was not searched, its
+    circle has no rail, or it is padding; ``valid``
     where both g and g′ are known; ``lowest`` (n,) the lowest g of each
     position.
     """
