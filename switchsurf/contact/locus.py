@@ -29,10 +29,10 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .placement import take_pairs
+from .placement import ProfilePoints, take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
-           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI", "EDGE_INSETS", "NEARBY_STARTS"]
+           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI", "NEARBY_STARTS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -55,9 +55,6 @@ EDGE_DS = 1e-6
 EDGE_TOL_PHI = 1e-9
 #: Angles (rad) tried either side of a start with no rail, in turn, by a solve with ``edge``.
 NEARBY_STARTS = (1e-5, 1e-4, 1e-3, 1e-2)
-#: How far inside the rail (rad) the solves of those differences start: the first, then the second.
-EDGE_INSETS = (1e-4, 1e-3, 1e-2, 1e-6)
-
 
 class Locus(NamedTuple):
     """The locus solved at pairs (:mod:`~switchsurf.contact.placement`), each of shape (k,).
@@ -100,7 +97,7 @@ class Locus(NamedTuple):
     take = take_pairs
 
 
-def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=False):
+def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=False, nearby=False):
     """φ*(s) with ∂G/∂φ = 0 for each pair, by bracketed Newton–secant (module docstring).
 
     Parameters
@@ -123,53 +120,47 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=Fa
         Where the circle's lowest point over the rail lies at the rail's edge
         (∂G/∂φ above ``EDGE_F`` when the solve stops: the rail ends, or
         begins, on the circle), give as ``Gs`` the slope of g(s) along that
-        edge, by central differences of two more solves ``EDGE_DS`` either
-        side (the envelope theorem does not hold at a bound).
+        edge, by central differences of the points ``EDGE_DS`` either side,
+        solved alongside (the envelope theorem does not hold at a bound).
+    nearby : bool
+        Where there is no rail at the start, try ``NEARBY_STARTS`` either
+        side first (a start just beyond the rail's edge); ``edge`` does too.
 
     Returns
     -------
     Locus
     """
+    if edge:
+        return _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart)
     lo, hi, _ = pl.phi_bounds(p, g)
     phi = np.clip(phi0, lo, hi)
     values = pl.evaluate(p, g, phi)
     ok = np.isfinite(values.F) & np.isfinite(values.G) & (lo <= hi)
-    if edge and not np.all(ok):
+    if nearby and not np.all(ok):
         _start_nearby(pl, p, g, lo, hi, phi, values, ok)
     if multistart and not np.all(ok):
         _start_off_centre(pl, p, g, lo, hi, phi, values, ok)
     _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit)
-    if edge:
-        _edge_slopes(pl, p, g, phi, values, ok, tol, maxit)
     return Locus(phi, *values, valid=ok)
 
 
-def _edge_slopes(pl, p, g, phi, values, ok, tol, maxit):
-    """Where a solve stopped at the rail's edge, its ``Gs`` made the slope of g along the edge (in place)."""
-    e = np.flatnonzero(ok & (np.abs(values.F) > EDGE_F))
-    if e.size == 0:
-        return
-    k = e.size
-    pe = np.concatenate([p[e], p[e]])
-    se = np.clip(np.concatenate([g.s[e] - EDGE_DS, g.s[e] + EDGE_DS]), 0.0, pl.wheel.length)
-    ge = pl.points(pe, se)
-    # each starts a little inside the rail (G rises away from the edge: the sign of F), the nearer start if needed
-    back = np.concatenate([np.sign(values.F[e])] * 2)
-    start = np.concatenate([phi[e], phi[e]])
-    tol_e = max(tol, EDGE_TOL_PHI)
-    r = solve_locus(pl, pe, ge, start + back * EDGE_INSETS[0], tol_e, maxit, multistart=False)
-    for inset in EDGE_INSETS[1:]:
-        redo = np.flatnonzero(~r.valid)
-        if redo.size == 0:
-            break
-        trial = solve_locus(pl, pe[redo], ge.take(redo), start[redo] + back[redo] * inset, tol_e, maxit,
-                            multistart=False)
-        for mine, new in zip(r, trial):
-            mine[redo] = new
-    fin = r.valid[:k] & r.valid[k:] & np.isfinite(r.G[:k]) & np.isfinite(r.G[k:]) & (se[k:] > se[:k])
+def _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart):
+    """solve_locus with ``edge``: the pairs and the points ``EDGE_DS`` either side solved together (one
+    iteration, not one after the other), the central difference of g taken where the pair's solve stopped at
+    the rail's edge (|∂G/∂φ| > ``EDGE_F``)."""
+    m = p.size
+    L = pl.wheel.length
+    sp = np.concatenate([g.s, np.clip(g.s - EDGE_DS, 0.0, L), np.clip(g.s + EDGE_DS, 0.0, L)])
+    pp = np.tile(p, 3)
+    g3 = ProfilePoints(*(np.concatenate([v, w]) for v, w in zip(g, pl.points(pp[m:], sp[m:]))))
+    r3 = solve_locus(pl, pp, g3, np.tile(phi0, 3), tol, maxit, multistart=multistart, nearby=True)
+    r = r3.take(slice(0, m))
+    gm, gp = r3.G[m:2 * m], r3.G[2 * m:]
+    both = r3.valid[m:2 * m] & r3.valid[2 * m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[2 * m:] > sp[m:2 * m])
+    at_edge = r.valid & (np.abs(r.F) > EDGE_F) & both
     with np.errstate(divide="ignore", invalid="ignore"):
-        fd = (r.G[k:] - r.G[:k]) / (se[k:] - se[:k])
-    values.Gs[e] = np.where(fin, fd, values.Gs[e])
+        fd = (gp - gm) / (sp[2 * m:] - sp[m:2 * m])
+    return r._replace(Gs=np.where(at_edge, fd, r.Gs))
 
 
 def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
@@ -214,9 +205,12 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
     the first step's slope is D (the wheel's own curvature), later ones the
     secant when it is positive; a step outside the bracket bisects it. A step
     onto no material shrinks the bracket from that side and keeps the last
-    point.
+    point; from then on the bracket need only narrow to ``EDGE_TOL_PHI`` (if
+    the lowest point is the rail's edge, g is then known to 1e-11 m; if it is
+    inside, the steps converge first).
     """
     k = p.size
+    width = np.full(k, float(tol))
     prev_phi = np.full(k, np.nan)
     prev_F = np.full(k, np.nan)
     active = np.flatnonzero(ok)
@@ -237,7 +231,7 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
         new = ph + step
         bad = ~np.isfinite(new) | (new <= lo[active]) | (new >= hi[active])
         new = np.where(bad, 0.5 * (lo[active] + hi[active]), new)
-        done = converged | (hi[active] - lo[active] < tol)
+        done = converged | (hi[active] - lo[active] < width[active])
         active = active[~done]
         new = new[~done]
         if active.size == 0:
@@ -255,6 +249,7 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
             mine[j] = fresh[fin]
         # after a step onto no material the secant is stale
         prev_phi[active[~fin]] = np.nan
+        width[active[~fin]] = max(tol, EDGE_TOL_PHI)
 
 
 # ====================================================================== minima of g(s)
