@@ -95,7 +95,7 @@ def table(rows):
 
     print(f"{'':34s} {'pos':>6s} {'<=0.1um':>7s} {'<=1um':>6s} {'>10um':>6s} {'>100um':>6s} {'missing2':>8s} "
           f"{'ms mean':>7s} {'ms max':>7s} {'worst um':>10s}")
-    for rail in tm.RAILS:
+    for rail in sorted({q[0] for q in rows}, key=list(tm.RAILS).index):
         line(rail, [q for q in rows if q[0] == rail])
     for r, rot in enumerate(tm.ROTATIONS):
         line(f"roll, yaw = {rot[0]:g}, {rot[1]:g}", [q for q in rows if q[3] == r])
@@ -109,9 +109,10 @@ def main():
     ap.add_argument("--step", type=float, default=1.0, help="spacing of the lateral shifts (mm)")
     ap.add_argument("--cache", type=pathlib.Path, default=None, help="file keeping the brute-force results")
     ap.add_argument("--worst", type=int, default=10, help="print this many worst positions")
+    ap.add_argument("--rails", default=",".join(tm.RAILS), help="the rails, comma-separated (default: all)")
     args = ap.parse_args()
     ys = [float(v) for v in np.round(np.arange(-16.0, 8.0 + args.step / 2, args.step), 6)]
-    cases = [(rail, wheel) for rail in tm.RAILS for wheel in tm.WHEELS]
+    cases = [(rail, wheel) for rail in args.rails.split(",") for wheel in tm.WHEELS]
     brute = brute_results(cases, ys, args.cache)
     rows = sweep(cases, ys, brute)
     table(rows)

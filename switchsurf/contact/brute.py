@@ -212,7 +212,7 @@ def _envelope(pl, ds, dx, ds_fine, phi_max, s_lo, s_hi):
         PH = lo[:, None] + t[None, :] * (hi - lo)[:, None]
         G = _gap(pl, np.repeat(s_f[rows], BAND_POINTS), PH.ravel()).reshape(PH.shape)
         k = np.argmin(G, axis=1)
-        e[rows], phi_e[rows] = _parabola(PH, G, k)
+        e[rows], phi_e[rows] = _vertex(pl, s_f[rows], PH, G, k)
         width[rows] = (hi - lo) / (BAND_POINTS - 1)
         at_lo = (k == 0) & (lo > -phi_max) & np.isfinite(G[:, 0])
         at_hi = (k == BAND_POINTS - 1) & (hi < phi_max) & np.isfinite(G[:, -1])
@@ -243,6 +243,19 @@ def _edges(pl, s_f, e, phi_e, width, phi_max):
         e[rows[better]], phi_e[rows[better]] = g[better], PH[np.arange(k.size), k][better]
         h = (b - a) / (BAND_POINTS - 1)
         a, b = np.maximum(phi_e[rows] - h, -phi_max), np.minimum(phi_e[rows] + h, phi_max)
+
+
+def _vertex(pl, s, PH, G, k):
+    """The lowest G of each row: at the vertex of ``_parabola``, evaluated, or sample k where that is lower
+    (a parabola through samples either side of a jump of the rail's height has a vertex far below both)."""
+    value, phi = _parabola(PH, G, k)
+    ok = np.isfinite(phi)
+    g = np.full(phi.shape, np.nan)
+    g[ok] = _gap(pl, s[ok], phi[ok])
+    r = np.arange(k.size)
+    g0, ph0 = G[r, k], PH[r, k]
+    use = ok & (g <= g0)
+    return np.where(use, g, np.where(np.isfinite(g0), g0, np.nan)), np.where(use, phi, np.where(ok, ph0, np.nan))
 
 
 def _parabola(PH, G, k):
@@ -309,7 +322,7 @@ def _golden_s(pl, s_f, phi_e, width, seeds, tol, phi_max):
             best = PHf[np.arange(kk.size), kk].reshape(s.shape)
             h = (b - a) / (BAND_POINTS - 1)
             a, b = np.maximum(best - h, -phi_max), np.minimum(best + h, phi_max)
-        g, ph = _parabola(PHf, G, kk)
+        g, ph = _vertex(pl, s.ravel(), PHf, G, kk)
         sample = (G[np.arange(kk.size), kk].reshape(s.shape), best)
         return np.where(np.isfinite(g), g, np.inf).reshape(s.shape), ph.reshape(s.shape), sample
 
