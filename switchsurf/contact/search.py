@@ -118,7 +118,7 @@ import numpy as np
 
 from ..progress import as_progress
 from ..validate import count
-from .locus import EDGE_F, TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
+from .locus import EDGE_F, LOCUS_STEPS, TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
 from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, WheelTangents, check_query,
                         rail_height)
 from .results import Contact, ContactScan, FirstTouch
@@ -301,7 +301,7 @@ def _fine_pass(pl, coarse, near):
     pa, pb = np.where(np.isfinite(pa), pa, pb), np.where(np.isfinite(pb), pb, pa)
     phi0 = (pa[:, None] + w[None, :] * (pb - pa)[:, None]).ravel()
     g = pl.points(Pf, Sf)
-    r = solve_locus(pl, Pf, g, phi0, COARSE_TOL_PHI, maxit=FINE_STEPS)
+    r = _lower_branch(pl, Pf, g, phi0, COARSE_TOL_PHI, FINE_STEPS)
     ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
     # merge, per position in increasing s: the coarse columns and the new points, padded at the end
     Pm = np.concatenate([np.repeat(np.arange(n), M), Pf])
@@ -319,6 +319,24 @@ def _fine_pass(pl, coarse, near):
     low = np.where(valid_n, out[1], np.inf).min(axis=1)
     _at_edges(pl, out, valid_n, low, near)
     return CoarseGap(out[0], out[1], out[2], out[3], valid_n, low)
+
+
+def _lower_branch(pl, p, g, phi0, tol, maxit, edge=False):
+    """The locus of pairs solved from two starts, φ0 and the circle's bottom (x = 0), the lower G kept.
+
+    A circle over the end of a rail, or over a rail rising fast along x, can
+    have two low points (one inside, one at the rail's edge); the start
+    decides which a solve reaches, and starts interpolated between
+    neighbours can both miss the lower.
+    """
+    k = p.size
+    _, _, zero = pl.phi_bounds(p, g)
+    g2 = ProfilePoints(*(np.concatenate([v, v]) for v in g))
+    r = solve_locus(pl, np.concatenate([p, p]), g2, np.concatenate([phi0, zero]), tol, maxit=maxit,
+                    multistart=True, edge=edge)
+    G = np.where(r.valid & np.isfinite(r.G), r.G, np.inf)
+    second = G[k:] < G[:k]
+    return Locus(*(np.where(second[(...,) + (None,) * (v.ndim - 1)], v[k:], v[:k]) for v in r))
 
 
 def _at_edges(pl, grid, valid, low, near):
@@ -451,7 +469,7 @@ def _hidden_minima(pl, p, a, b, pa, pb):
     shrinking after ``HIDDEN_STEPS`` trials.
     """
     def solve(q, s, phi0):
-        r = solve_locus(pl, q, pl.points(q, s), phi0, TOL_PHI, multistart=False, edge=True)
+        r = _lower_branch(pl, q, pl.points(q, s), phi0, TOL_PHI, LOCUS_STEPS, edge=True)
         ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
         return np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan), r.phi
 
