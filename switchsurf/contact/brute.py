@@ -1,4 +1,4 @@
-"""Brute-force first touch: the gap sampled densely and minimised by golden sections (the slow reference).
+"""Brute-force first touch: the gap sampled densely and minimised by zooming grids (the slow reference).
 
 The same gap G(s, φ) as :mod:`switchsurf.contact.search`, minimised without
 the contact locus and without any derivative:
@@ -10,19 +10,27 @@ the contact locus and without any derivative:
    circle, G is sampled at ``BAND_POINTS`` (17) angles in a band around
    the coarse columns' lowest φ (moved while the lowest sample sits at its
    edge), and the parabola through the lowest sample and its two
-   neighbours gives the envelope e(s) = min_φ G(s, φ).
-3. Every local minimum of e on the fine grid within ``near`` of the lowest
-   is refined by nested golden sections: in s over the two grid spacings
-   around it, each trial s with a golden section in φ over two band
-   spacings around its neighbours' lowest φ, until both are narrower than
-   ``tol``.
+   neighbours gives the envelope e(s) = min_φ G(s, φ) — its vertex
+   evaluated, kept only where G there is lower than the sample's (across a
+   jump of the height a parabola's vertex means nothing). Where the lowest
+   sample lies next to one with no rail (the circle's lowest point over the
+   rail is the rail's edge), ``INNER_LEVELS`` zooming grids find the edge.
+3. Every local minimum of e on the fine grid that may be a contact once
+   refined (``_worth_refining``: not surely beyond ``near``, not surely a
+   shoulder of a deeper one) is refined by nested zooming grids: in s over
+   the two grid spacings around it (``ZOOM_POINTS`` points, then ± one
+   spacing around the best, until the spacing is below ``tol``), each trial
+   s with ``INNER_LEVELS`` zooming grids in φ over two band spacings around
+   the seed's φ.
 4. The minima within ``near`` are kept, deepest first, unless the envelope
    on the fine grid between one and a deeper one rises by less than
    ``SEPARATION`` above it (the search's rule for one contact; a grid point
    with no rail under its circle is an infinitely high ridge).
 
-A golden section needs no derivative and finds a minimum at a crease as
-well as a smooth one, so the only approximation is the fine grid's spacing:
+A zooming grid needs no derivative and finds a minimum at a crease or at
+the rail's edge as well as a smooth one, so the only approximation is the
+fine grid's spacing (and one band of angles per profile point, around the
+coarse mesh's lowest):
 two minima of e closer than 10 µm along the profile are one. It is slow:
 about 20 evaluations of the rail height per 10 µm of wheel profile.
 
@@ -76,7 +84,7 @@ def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=No
         Coarse mesh spacing (m) along the profile's arc length and along the
         circle (dx/R0 in φ): where the bands of the fine grid start.
     tol : float
-        Width (m, in s and in R0·φ) at which the golden sections stop.
+        Spacing (m, in s) at which the zooming grids in s stop.
     ds_fine : float
         Spacing (m) of the fine grid of profile points.
 
@@ -109,7 +117,7 @@ def first_touch_brute(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=No
     right = np.concatenate([ef[1:], [np.inf]])
     seeds = np.flatnonzero(np.isfinite(ef) & (ef < left) & (ef <= right))
     seeds = _worth_refining(ef, seeds, np.maximum(left, right)[seeds] - ef[seeds], near)
-    s_c, phi_c, g_c = _golden_s(pl, s_f, phi_e, width, seeds, tol, phi_max)
+    s_c, phi_c, g_c = _refine(pl, s_f, phi_e, width, seeds, tol, phi_max)
     chosen = _contacts(ef, seeds, s_c, g_c, near)
     g_min = float(g_c.min())
     p = np.zeros(len(chosen), dtype=int)
@@ -295,7 +303,7 @@ def _zoom(f, lo, hi, tol, n=ZOOM_POINTS):
         a, b = np.maximum(x - h, lo), np.minimum(x + h, hi)
 
 
-def _golden_s(pl, s_f, phi_e, width, seeds, tol, phi_max):
+def _refine(pl, s_f, phi_e, width, seeds, tol, phi_max):
     """Step 3: each seed refined by nested zooming grids; its s, φ and G (each shape (k,)).
 
     In s over [s_{i−1}, s_{i+1}] around seed i of the fine grid; each trial s

@@ -32,7 +32,8 @@ import numpy as np
 from .placement import ProfilePoints, take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
-           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI", "NEARBY_STARTS"]
+           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI",
+           "NEARBY_STARTS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
