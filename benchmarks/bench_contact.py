@@ -15,9 +15,8 @@ transfer positions too).
    (dz good to 0.5 µm as well); the two agree on every compared position
    (printed).
 3. The share of the locus search's time spent in the surface's
-   ``height(S, y, gradient=True)`` (timed from outside: the search is run on
-   a :class:`TimedHeight` that hands every call on to the surface and clocks
-   it), and what the search would reach with a faster native height: it
+   ``height(S, y, gradient=True)`` (timed from outside: :class:`TimedHeight`
+   wraps the surface's ``height`` while the search runs, and clocks it), and what the search would reach with a faster native height: it
    needs the points per position printed, and runs at
    1 / (t_rest + points · t_height).
 
@@ -60,22 +59,34 @@ DATA = pathlib.Path(ss.__file__).resolve().parent / "data" / "contact"
 
 
 class TimedHeight:
-    """A running surface whose ``height`` is clocked: calls, points and seconds; everything else handed on."""
+    """Clocks a running surface's ``height`` (calls, points, seconds) while in a ``with`` block.
+
+    The surface itself is searched (the contact search checks that it is a
+    running surface); its ``height`` is wrapped on the instance, and
+    restored on leaving the block.
+    """
 
     def __init__(self, surface):
         self._surface = surface
         self.calls, self.points, self.seconds = 0, 0, 0.0
 
-    def height(self, S, y, **options):
-        t0 = time.perf_counter()
-        out = self._surface.height(S, y, **options)
-        self.seconds += time.perf_counter() - t0
-        self.calls += 1
-        self.points += np.size(S)
-        return out
+    def __enter__(self):
+        inner = self._surface.height
 
-    def __getattr__(self, name):
-        return getattr(self._surface, name)
+        def height(S, y, **options):
+            t0 = time.perf_counter()
+            out = inner(S, y, **options)
+            self.seconds += time.perf_counter() - t0
+            self.calls += 1
+            self.points += np.size(S)
+            return out
+
+        self._surface.height = height
+        return self
+
+    def __exit__(self, *exc):
+        del self._surface.height
+        return False
 
 
 def load():
@@ -106,10 +117,10 @@ def speed(quick):
 
     t_locus, t_brute = best_interleaved([locus, brute], repeat)
     rate, rate_b = S.size / t_locus, n_brute / t_brute
-    timed = TimedHeight(surf)
-    t0 = time.perf_counter()
-    r = contact_scan(timed, wheel, S=S, y=y)
-    t_again = time.perf_counter() - t0
+    with TimedHeight(surf) as timed:
+        t0 = time.perf_counter()
+        r = contact_scan(surf, wheel, S=S, y=y)
+        t_again = time.perf_counter() - t0
     st = {"calls": timed.calls, "points": timed.points, "seconds": timed.seconds}
     diff = np.array([r.dz[i] - b.dz for i, b in zip(pick, scan["b"])])
     same_n = all(r.n_contacts[i] == b.n_contacts for i, b in zip(pick, scan["b"]))
