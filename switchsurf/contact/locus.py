@@ -29,10 +29,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .placement import take_pairs
+from .placement import ProfilePoints, take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
-           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS"]
+           "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI",
+           "NEARBY_STARTS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -46,7 +47,15 @@ OFF_CENTRE_STARTS = (0.03, -0.03, 0.1, -0.1)
 REFINE_TOL_G = 1e-12
 #: Regula falsi steps of :func:`refine_brackets` at most.
 REFINE_STEPS = 60
-
+#: |∂G/∂φ| (m/rad) above which a solve that stopped lies at the rail's edge (converged ones: below 1e-7).
+EDGE_F = 1e-6
+#: Step (m) in s of the central differences for the slope of g along the rail's edge.
+EDGE_DS = 1e-6
+#: Their solves' tolerance (rad) at least: the edge found to 1e-9 rad moves g by ~1e-11 m, 1e-5 of the
+#: differences' step.
+EDGE_TOL_PHI = 1e-9
+#: Angles (rad) tried either side of a start with no rail, in turn, by a solve with ``edge``.
+NEARBY_STARTS = (1e-5, 1e-4, 1e-3, 1e-2)
 
 class Locus(NamedTuple):
     """The locus solved at pairs (:mod:`~switchsurf.contact.placement`), each of shape (k,).
@@ -89,7 +98,7 @@ class Locus(NamedTuple):
     take = take_pairs
 
 
-def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True):
+def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=False, nearby=False):
     """φ*(s) with ∂G/∂φ = 0 for each pair, by bracketed Newton–secant (module docstring).
 
     Parameters
@@ -108,19 +117,69 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True):
     multistart : bool
         Where there is no rail at the start, try ``OFF_CENTRE_STARTS`` ahead
         and behind (a nose that begins ahead of the wheel centre).
+    edge : bool
+        Where the circle's lowest point over the rail lies at the rail's edge
+        (∂G/∂φ above ``EDGE_F`` when the solve stops: the rail ends, or
+        begins, on the circle), give as ``Gs`` the slope of g(s) along that
+        edge, by central differences of the points ``EDGE_DS`` either side,
+        solved alongside (the envelope theorem does not hold at a bound).
+    nearby : bool
+        Where there is no rail at the start, try ``NEARBY_STARTS`` either
+        side first (a start just beyond the rail's edge); ``edge`` does too.
 
     Returns
     -------
     Locus
     """
+    if edge:
+        return _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart)
     lo, hi, _ = pl.phi_bounds(p, g)
     phi = np.clip(phi0, lo, hi)
     values = pl.evaluate(p, g, phi)
     ok = np.isfinite(values.F) & np.isfinite(values.G) & (lo <= hi)
+    if nearby and not np.all(ok):
+        _start_nearby(pl, p, g, lo, hi, phi, values, ok)
     if multistart and not np.all(ok):
         _start_off_centre(pl, p, g, lo, hi, phi, values, ok)
     _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit)
     return Locus(phi, *values, valid=ok)
+
+
+def _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart):
+    """solve_locus with ``edge``: the pairs and the points ``EDGE_DS`` either side solved together (one
+    iteration, not one after the other), the central difference of g taken where the pair's solve stopped at
+    the rail's edge (|∂G/∂φ| > ``EDGE_F``)."""
+    m = p.size
+    L = pl.wheel.length
+    sp = np.concatenate([g.s, np.clip(g.s - EDGE_DS, 0.0, L), np.clip(g.s + EDGE_DS, 0.0, L)])
+    pp = np.tile(p, 3)
+    g3 = ProfilePoints(*(np.concatenate([v, w]) for v, w in zip(g, pl.points(pp[m:], sp[m:]))))
+    r3 = solve_locus(pl, pp, g3, np.tile(phi0, 3), tol, maxit, multistart=multistart, nearby=True)
+    r = r3.take(slice(0, m))
+    gm, gp = r3.G[m:2 * m], r3.G[2 * m:]
+    both = r3.valid[m:2 * m] & r3.valid[2 * m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[2 * m:] > sp[m:2 * m])
+    at_edge = r.valid & (np.abs(r.F) > EDGE_F) & both
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fd = (gp - gm) / (sp[2 * m:] - sp[m:2 * m])
+    return r._replace(Gs=np.where(at_edge, fd, r.Gs))
+
+
+def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
+    """Where there is no rail at the start (just beyond the rail's edge), start ``NEARBY_STARTS`` either side."""
+    for d in NEARBY_STARTS:
+        for sign in (1.0, -1.0):
+            miss = np.flatnonzero(~ok & (lo <= hi))
+            if miss.size == 0:
+                return
+            gm = g.take(miss)
+            ph = np.clip(phi[miss] + sign * d, lo[miss], hi[miss])
+            e = pl.evaluate(p[miss], gm, ph)
+            good = np.isfinite(e.F) & np.isfinite(e.G)
+            j = miss[good]
+            phi[j] = ph[good]
+            for mine, new in zip(values, e):
+                mine[j] = new[good]
+            ok[j] = True
 
 
 def _start_off_centre(pl, p, g, lo, hi, phi, values, ok):
@@ -147,9 +206,12 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
     the first step's slope is D (the wheel's own curvature), later ones the
     secant when it is positive; a step outside the bracket bisects it. A step
     onto no material shrinks the bracket from that side and keeps the last
-    point.
+    point; from then on the bracket need only narrow to ``EDGE_TOL_PHI`` (if
+    the lowest point is the rail's edge, g is then known to 1e-11 m; if it is
+    inside, the steps converge first).
     """
     k = p.size
+    width = np.full(k, float(tol))
     prev_phi = np.full(k, np.nan)
     prev_F = np.full(k, np.nan)
     active = np.flatnonzero(ok)
@@ -170,7 +232,7 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
         new = ph + step
         bad = ~np.isfinite(new) | (new <= lo[active]) | (new >= hi[active])
         new = np.where(bad, 0.5 * (lo[active] + hi[active]), new)
-        done = converged | (hi[active] - lo[active] < tol)
+        done = converged | (hi[active] - lo[active] < width[active])
         active = active[~done]
         new = new[~done]
         if active.size == 0:
@@ -188,6 +250,7 @@ def _newton_secant(pl, p, g, lo, hi, phi, values, ok, tol, maxit):
             mine[j] = fresh[fin]
         # after a step onto no material the secant is stale
         prev_phi[active[~fin]] = np.nan
+        width[active[~fin]] = max(tol, EDGE_TOL_PHI)
 
 
 # ====================================================================== minima of g(s)
@@ -313,7 +376,7 @@ def refine_brackets(pl, brackets, tol_s=TOL_S, tol_phi=TOL_PHI):
         s_new = np.where(bad, 0.5 * (A + B), s_new)
         w = (s_new - A) / (B - A)
         phi0 = (1 - w) * pa[active] + w * pb[active]
-        r = solve_locus(pl, p[active], pl.points(p[active], s_new), phi0, tol_phi, multistart=False)
+        r = solve_locus(pl, p[active], pl.points(p[active], s_new), phi0, tol_phi, multistart=False, edge=True)
         d, gv = r.Gs, r.G
         fin = r.valid & np.isfinite(d) & np.isfinite(gv)
         k = active

@@ -43,7 +43,16 @@ Each step is a function of its own, passing small records
    (3) steps (enough to find the minima; g is then an upper bound good to µm
    where it matters); a point whose circle has no rail at its bottom is
    tried ahead and behind (a nose that begins ahead of the wheel), else left
-   out.
+   out. Then ``_fine_pass``: every interval where g may come within
+   ``near`` of the lowest point (its lower end less a quarter of its width
+   times its end slopes), or where the rail begins or ends, is split into
+   ``FINE_SPLIT`` (15) parts, 0.1 mm: on worn, noisy and steep measured
+   faces g has dips narrower than the coarse spacing, and ripples of the
+   profile points a mm apart. The grid then differs per position (padded).
+   ``_at_edges``: grid points near the lowest whose circle's lowest point
+   over the rail is the rail's edge (∂G/∂φ ≠ 0 where the solve stops: a
+   yawed wheel over the end of a rail profile) are solved tightly, with
+   the slope of g along the edge (``solve_locus(edge=True)``).
 2. ``_candidates`` — every sign change of g′ from − to + between
    neighbouring points brackets a local minimum, and so does a run end where
    g falls towards the end (profile end, or where the rail ends). The two
@@ -57,7 +66,8 @@ Each step is a function of its own, passing small records
    minimum) until its end slopes change sign.
 3. Refinement (:func:`~switchsurf.contact.locus.refine_brackets`): Illinois
    regula falsi on g′(s) = 0 inside the bracket, each step with a tight locus
-   solve (|Δφ| < ``TOL_PHI`` = 1e-11), until the bracket is narrower than
+   solve (|Δφ| < ``TOL_PHI`` = 1e-11; at the rail's edge g′ is its slope
+   along the edge), until the bracket is narrower than
    ``TOL_S`` (1e-9 m) or the tangents at its ends show that g cannot fall
    more than 1e-12 m below the best point: a true stationary point of G in
    both s and φ (or the crease where g′ jumps). A bracket at a rail end is
@@ -66,9 +76,11 @@ Each step is a function of its own, passing small records
    is not lost.
 4. ``_finalists`` solves every candidate's locus tightly;
    ``_touches`` keeps, of the minima within ``near``, deepest first,
-   those whose locus gap on the way to every deeper contact (sampled at
-   ``RIDGE_POINTS`` (15) points between them, ``_ridges``) rises by at
-   least ``SEPARATION`` (module docstring, above).
+   those whose locus gap on the way to every deeper contact rises by at
+   least ``SEPARATION`` (module docstring, above): the ridge between
+   neighbouring candidates is the highest of ``RIDGE_POINTS`` (15) points
+   solved between them and of the grid's points there (``_ridges``); between
+   two further apart, the highest of the neighbours' ridges between them.
 
 The rail height and its gradient come from one function, :func:`rail_height`,
 built on the surfaces' public ``height(S, y, gradient=True)``. The only other
@@ -77,6 +89,12 @@ read of the surface is its lateral extent near each position (sampled with
 
 Limits
 ------
+- Dips of g narrower than the fine pass's 0.1 mm, and the coarse pass's
+  intervals that it does not refine (g surely more than ``near`` above the
+  lowest at both ends, by their slopes), are not searched. Held to the
+  brute force (:mod:`~switchsurf.contact.brute`, a 10 µm grid) on every
+  measured rail × wheel of the shared set (``tests/test_contact_measured.py``,
+  ``scripts/contact_sweep.py``).
 - One locus branch per profile point: if a wheel circle meets a rail that
   rises so sharply along x (curvature in x above the wheel's, 1/ρ) that the
   circle has two separate low points, the one the iteration reaches from
@@ -100,7 +118,7 @@ import numpy as np
 
 from ..progress import as_progress
 from ..validate import count
-from .locus import TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
+from .locus import EDGE_F, LOCUS_STEPS, TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
 from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, WheelTangents, check_query,
                         rail_height)
 from .results import Contact, ContactScan, FirstTouch
@@ -117,6 +135,10 @@ COARSE_STEPS = 3
 #: Slack (m) on the coarse pass's values when choosing what to refine: its locus solve takes at most a
 #: few steps, so its gaps are upper bounds good to a few µm where it matters.
 COARSE_MARGIN = 1e-4
+#: Parts into which the fine pass splits a coarse interval where g may be low (1.5 mm / 15 = 0.1 mm).
+FINE_SPLIT = 15
+#: The fine pass's locus solves: steps at most (they start from their neighbours' angles).
+FINE_STEPS = 2
 #: Profile points searched reach this far (m) beyond the rail's sampled lateral extent.
 LATERAL_MARGIN = 0.005
 #: Points per segment (part) sampled for the rail's lateral extent.
@@ -139,10 +161,12 @@ RIDGE_STEPS = 10
 
 
 class CoarseGap(NamedTuple):
-    """Step 1: the locus gap g and its slope g′ on the coarse grid, n positions × M profile points.
+    """Step 1: the locus gap g and its slope g′ on the grid, n positions × M profile points.
 
-    ``s`` the grid (M,); ``G``, ``D`` (g′), ``phi`` (φ*), shape (n, M), NaN
-    where the point was not searched or its circle has no rail; ``valid``
+    ``s`` the grid of each position (n, M), increasing, NaN-padded at the end
+    (the fine pass adds different points per position); ``G``, ``D`` (g′),
+    ``phi`` (φ*), shape (n, M), NaN where the point was not searched, its
+    circle has no rail, or it is padding; ``valid``
     where both g and g′ are known; ``lowest`` (n,) the lowest g of each
     position.
     """
@@ -246,7 +270,92 @@ def _coarse_pass(pl, query):
     if not np.all(valid.any(axis=1)):
         i = int(np.argmin(valid.any(axis=1)))
         raise _never_meets(pl.wheel, query, i, y_lo[i], y_hi[i])
-    return CoarseGap(s_grid, G, D, PH, valid, np.where(valid, G, np.inf).min(axis=1))
+    s_all = np.broadcast_to(s_grid, (n, M))
+    return _fine_pass(pl, CoarseGap(s_all, G, D, PH, valid, np.where(valid, G, np.inf).min(axis=1)), query.near)
+
+
+def _fine_pass(pl, coarse, near):
+    """Step 1b: the coarse grid refined to ``FINE_SPLIT`` parts in every interval where g may come within
+    ``near`` of the lowest point; a ``CoarseGap`` whose grid differs per position (padded with NaN).
+
+    An interval [a, b] is refined when min(g(a), g(b)) − (b − a)(|g′(a)| + |g′(b)|)/4 is within ``near``
+    (and ``COARSE_MARGIN``) of the lowest grid value, or when the rail begins or ends inside it: on a
+    measured or worn profile a dip of g can be narrower than the coarse spacing (a noisy, steep gauge
+    face), and so can the run of rail at its end. The new points' loci start from their ends' angles.
+    """
+    s, G, D, PH, valid, lowest = coarse
+    n, M = G.shape
+    h = s[:, 1:] - s[:, :-1]
+    g0, g1 = np.where(valid, G, np.inf)[:, :-1], np.where(valid, G, np.inf)[:, 1:]
+    d0, d1 = np.where(valid, np.abs(D), 0.0)[:, :-1], np.where(valid, np.abs(D), 0.0)[:, 1:]
+    lb = np.minimum(g0, g1) - 0.25 * h * (d0 + d1)
+    edge = valid[:, :-1] != valid[:, 1:]
+    pick = (lb <= lowest[:, None] + near + COARSE_MARGIN) & (valid[:, :-1] | valid[:, 1:])
+    P, I = np.nonzero(pick | (edge & (np.minimum(g0, g1) <= lowest[:, None] + near + COARSE_MARGIN)))
+    if P.size == 0:
+        return coarse
+    w = np.arange(1, FINE_SPLIT) / FINE_SPLIT
+    Pf = np.repeat(P, w.size)
+    Sf = (s[P, I][:, None] + w[None, :] * h[P, I][:, None]).ravel()
+    pa, pb = PH[P, I], PH[P, I + 1]
+    pa, pb = np.where(np.isfinite(pa), pa, pb), np.where(np.isfinite(pb), pb, pa)
+    phi0 = (pa[:, None] + w[None, :] * (pb - pa)[:, None]).ravel()
+    g = pl.points(Pf, Sf)
+    r = _lower_branch(pl, Pf, g, phi0, COARSE_TOL_PHI, FINE_STEPS)
+    ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
+    # merge, per position in increasing s: the coarse columns and the new points, padded at the end
+    Pm = np.concatenate([np.repeat(np.arange(n), M), Pf])
+    Sm = np.concatenate([s.ravel(), Sf])
+    order = np.lexsort((Sm, Pm))
+    Pm = Pm[order]
+    counts = np.bincount(Pm, minlength=n)
+    col = np.arange(Pm.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    Mn = int(counts.max())
+    out = [np.full((n, Mn), np.nan) for _ in range(4)]
+    for dst, a, b in zip(out, (s, G, D, PH), (Sf, np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan),
+                                               np.where(ok, r.phi, np.nan))):
+        dst[Pm, col] = np.concatenate([a.ravel(), b])[order]
+    valid_n = np.isfinite(out[1]) & np.isfinite(out[2])
+    low = np.where(valid_n, out[1], np.inf).min(axis=1)
+    _at_edges(pl, out, valid_n, low, near)
+    return CoarseGap(out[0], out[1], out[2], out[3], valid_n, low)
+
+
+def _lower_branch(pl, p, g, phi0, tol, maxit, edge=False):
+    """The locus of pairs solved from two starts, φ0 and the circle's bottom (x = 0), the lower G kept.
+
+    A circle over the end of a rail, or over a rail rising fast along x, can
+    have two low points (one inside, one at the rail's edge); the start
+    decides which a solve reaches, and starts interpolated between
+    neighbours can both miss the lower.
+    """
+    k = p.size
+    _, _, zero = pl.phi_bounds(p, g)
+    g2 = ProfilePoints(*(np.concatenate([v, v]) for v in g))
+    r = solve_locus(pl, np.concatenate([p, p]), g2, np.concatenate([phi0, zero]), tol, maxit=maxit,
+                    multistart=True, edge=edge)
+    G = np.where(r.valid & np.isfinite(r.G), r.G, np.inf)
+    second = G[k:] < G[:k]
+    return Locus(*(np.where(second[(...,) + (None,) * (v.ndim - 1)], v[k:], v[:k]) for v in r))
+
+
+def _at_edges(pl, grid, valid, low, near):
+    """Grid points within ``near`` whose loose solve stopped short of ∂G/∂φ = 0 (the rail's edge crosses the
+    circle, or the solve is not done yet) solved tightly, with the slope of g along the edge there (in place:
+    ``grid`` = [s, G, D, φ] of shape (n, M))."""
+    s, G, D, PH = grid
+    P, J = np.nonzero(valid & (G <= low[:, None] + near + COARSE_MARGIN))
+    if P.size == 0:
+        return
+    g = pl.points(P, s[P, J])
+    F = pl.evaluate(P, g, PH[P, J]).F
+    e = np.flatnonzero(np.abs(F) > EDGE_F)
+    if e.size == 0:
+        return
+    P, J = P[e], J[e]
+    r = solve_locus(pl, P, g.take(e), PH[P, J], TOL_PHI, multistart=False, edge=True)
+    ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
+    G[P[ok], J[ok]], D[P[ok], J[ok]], PH[P[ok], J[ok]] = r.G[ok], r.Gs[ok], r.phi[ok]
 
 
 def _never_meets(wheel, query, i, y_lo, y_hi):
@@ -284,7 +393,7 @@ def _candidates(pl, coarse, near):
     ph, ih = np.nonzero(hid)
     stuck = None
     if ph.size:
-        hidden, stuck = _hidden_minima(pl, ph, coarse.s[ih], coarse.s[ih + 1], coarse.phi[ph, ih],
+        hidden, stuck = _hidden_minima(pl, ph, coarse.s[ph, ih], coarse.s[ph, ih + 1], coarse.phi[ph, ih],
                                        coarse.phi[ph, ih + 1])
         brackets = Brackets.join(brackets, hidden)
     if brackets.p.size:
@@ -297,7 +406,7 @@ def _candidates(pl, coarse, near):
     # the lowest sample always competes (a flat, degenerate minimum has no sign change)
     n = coarse.G.shape[0]
     jmin = np.argmin(np.where(valid, G, np.inf), axis=1)
-    groups.append(_group(np.arange(n), coarse.s[jmin], coarse.phi[np.arange(n), jmin], sample=True))
+    groups.append(_group(np.arange(n), coarse.s[np.arange(n), jmin], coarse.phi[np.arange(n), jmin], sample=True))
     return Candidates.by_position(*groups)
 
 
@@ -309,7 +418,7 @@ def _group(p, s, phi, sample=False):
 def _sign_change_brackets(coarse, sc, near):
     """The grid intervals where g′ changes sign from − to + and g may fall within ``near`` of the lowest."""
     pp, ii = np.nonzero(sc)
-    s0, s1 = coarse.s[ii], coarse.s[ii + 1]
+    s0, s1 = coarse.s[pp, ii], coarse.s[pp, ii + 1]
     g0, g1 = coarse.G[pp, ii], coarse.G[pp, ii + 1]
     d0, d1 = coarse.D[pp, ii], coarse.D[pp, ii + 1]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -332,12 +441,12 @@ def _run_ends(pl, coarse, near):
     (q0, j0), (q1, j1) = np.nonzero(start & low), np.nonzero(stop & low)
     q, j = np.concatenate([q0, q1]), np.concatenate([j0, j1])
     kind = np.concatenate([np.full(q0.size, -1), np.full(q1.size, 1)])
-    at_profile_end = ((kind == -1) & (j == 0)) | ((kind == 1) & (j == M - 1))
-    s_end = coarse.s[j].copy()
+    s_end = coarse.s[q, j].copy()
+    at_profile_end = ((kind == -1) & (s_end <= 0.0)) | ((kind == 1) & (s_end >= pl.wheel.length))
     phi_end = coarse.phi[q, j].copy()
     e = np.flatnonzero(~at_profile_end)
     if e.size:
-        s_end[e], phi_end[e] = _find_edge(pl, q[e], s_end[e], coarse.s[j[e] + kind[e]], phi_end[e])
+        s_end[e], phi_end[e] = _find_edge(pl, q[e], s_end[e], coarse.s[q[e], j[e] + kind[e]], phi_end[e])
     return _group(q, s_end, phi_end)
 
 
@@ -360,7 +469,7 @@ def _hidden_minima(pl, p, a, b, pa, pb):
     shrinking after ``HIDDEN_STEPS`` trials.
     """
     def solve(q, s, phi0):
-        r = solve_locus(pl, q, pl.points(q, s), phi0, TOL_PHI, multistart=False)
+        r = _lower_branch(pl, q, pl.points(q, s), phi0, TOL_PHI, LOCUS_STEPS, edge=True)
         ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
         return np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan), r.phi
 
@@ -462,16 +571,34 @@ def _within_near(cands, G, n, near):
     return lists, g_mins
 
 
-def _ridges(pl, lists, s, phi, G):
+def _grid_ridge(coarse, P, sa, sb):
+    """Highest g of the grid strictly between arc lengths sa and sb at positions P (k,); +inf where a grid
+    point there has no rail under its circle (a padding point, beyond the grid, counts for nothing)."""
+    lo, hi = np.minimum(sa, sb), np.maximum(sa, sb)
+    out = np.full(P.size, -np.inf)
+    for c0 in range(0, P.size, 512):                      # (pairs × grid points) in chunks
+        q = slice(c0, c0 + 512)
+        s = coarse.s[P[q]]
+        between = (s > lo[q, None]) & (s < hi[q, None])
+        g = np.where(coarse.valid[P[q]], coarse.G[P[q]], np.inf)
+        out[q] = np.max(np.where(between, g, -np.inf), axis=1)
+    return out
+
+
+def _ridges(pl, coarse, lists, s, phi, G):
     """Highest locus gap between every two candidates of a position: a dict {(k1, k2): g_max}, both orders.
 
-    The locus g(s) is solved at ``RIDGE_POINTS`` points evenly between the
-    two candidates' arc lengths (to ``COARSE_TOL_PHI`` or in ``RIDGE_STEPS``
-    steps: an upper bound, nm from the truth, for a threshold of µm); a point
-    whose circle has no rail counts as an infinitely high ridge (two rails, or
-    two parts, with no rail between).
+    Between neighbours along the profile (candidates ordered by arc length)
+    the locus g(s) is solved at ``RIDGE_POINTS`` points evenly between their
+    arc lengths (to ``COARSE_TOL_PHI`` or in ``RIDGE_STEPS`` steps: an upper
+    bound, nm from the truth, for a threshold of µm), and the grid's points
+    between them are read (``_grid_ridge``); a point whose circle has no rail
+    counts as an infinitely high ridge (two rails, or two parts, with no rail
+    between). The ridge between two candidates further apart is the highest
+    of the neighbours' ridges between them.
     """
-    pairs = [(i, a, b) for i, kept in enumerate(lists) for j, a in enumerate(kept) for b in kept[j + 1:]]
+    ordered = [sorted(kept, key=lambda k: s[k]) for kept in lists]
+    pairs = [(i, a, b) for i, kept in enumerate(ordered) for a, b in zip(kept[:-1], kept[1:])]
     out = {}
     if not pairs:
         return out
@@ -484,17 +611,22 @@ def _ridges(pl, lists, s, phi, G):
     pp = np.repeat(P, RIDGE_POINTS)
     r = solve_locus(pl, pp, pl.points(pp, sw.ravel()), phi0.ravel(), COARSE_TOL_PHI, maxit=RIDGE_STEPS)
     g = np.where(r.valid & np.isfinite(r.G), r.G, np.inf).reshape(sw.shape)
-    top = np.maximum(g.max(axis=1), np.maximum(G[A], G[B]))
-    for a, b, v in zip(A.tolist(), B.tolist(), top.tolist()):
-        out[a, b] = out[b, a] = v
+    top = np.maximum(np.maximum(g.max(axis=1), _grid_ridge(coarse, P, s[A], s[B])), np.maximum(G[A], G[B]))
+    step = dict(zip(zip(A.tolist(), B.tolist()), top.tolist()))
+    for kept in ordered:
+        for i, a in enumerate(kept):
+            v = -np.inf
+            for b0, b in zip(kept[i:-1], kept[i + 1:]):
+                v = max(v, step[b0, b])
+                out[a, b] = out[b, a] = v
     return out
 
 
-def _touches(pl, query, cands, final):
+def _touches(pl, query, coarse, cands, final):
     """Step 4: the FirstTouch of each position: its minima within ``near``, shoulders of deeper ones dropped."""
     G = final.locus.G
     lists, g_mins = _within_near(cands, G, query.size, query.near)
-    ridge = _ridges(pl, lists, cands.s, final.locus.phi, G)
+    ridge = _ridges(pl, coarse, lists, cands.s, final.locus.phi, G)
     touches = []
     for i, kept in enumerate(lists):
         chosen = []
@@ -514,7 +646,7 @@ def _search(surface, wheel, query):
     pl = Placement(surface, wheel, query)
     coarse = _coarse_pass(pl, query)
     cands = _candidates(pl, coarse, query.near)
-    return _touches(pl, query, cands, _finalists(pl, cands))
+    return _touches(pl, query, coarse, cands, _finalists(pl, cands))
 
 
 # ====================================================================== public
