@@ -102,34 +102,6 @@ def flange_point(wheel):
     return float(y[face[np.argmax(y[face])]])
 
 
-def top_of_section(pts, y):
-    """The highest z (m) at which the vertical at each y (m) meets the section polyline ``pts`` (k, 2); NaN: none."""
-    a, b = pts[:-1], pts[1:]
-    out = np.full(np.size(y), np.nan)
-    for i, v in enumerate(np.atleast_1d(y)):
-        lo, hi = np.minimum(a[:, 0], b[:, 0]), np.maximum(a[:, 0], b[:, 0])
-        k = np.flatnonzero((lo <= v) & (v <= hi) & (hi > lo))
-        if k.size:
-            t = (v - a[k, 0]) / (b[k, 0] - a[k, 0])
-            out[i] = np.max(a[k, 1] + t * (b[k, 1] - a[k, 1]))
-    return out
-
-
-def height_is_the_top(surf, yc, zc, tol=1e-4):
-    """Whether the surface's height is the top of the section wherever a vertical meets it twice (or more).
-
-    Under an undercut gauge face the lower crossing is a different rail height
-    (by mm); where the section is a graph the two agree to the spline's
-    departure from the polyline (µm), far below ``tol``.
-    """
-    pts = np.stack([-yc / 1000.0, -zc / 1000.0], axis=1)
-    y = np.linspace(pts[:, 0].min() + 1e-5, pts[:, 0].max() - 1e-5, 2001)
-    h = surf.height(np.full(y.size, S0), y)
-    top = top_of_section(pts, y)
-    ok = np.isfinite(h) & np.isfinite(top)
-    return bool(np.all(np.abs(h[ok] - top[ok]) < tol))
-
-
 def case(rail, wheel):
     """(surface, wheel, y0): y0 the wheel's lateral place (m) at y = 0, flange ``CLEARANCE`` from the gauge point."""
     surf, (yc, zc) = measured_rail(rail)
@@ -211,12 +183,9 @@ THINNED = ((-16.0, 0), (-9.5, 1), (-4.0, 2), (1.5, 0), (8.0, 1))
 def test_first_touch_agrees_with_brute_force_on_measured_profiles(rail, wheel):
     """dz within 1 µm of the brute force's and every contact at least 5 µm deep listed, at THINNED positions.
 
-    Where the surface's height is not the top of an undercut section
-    (``rail_left_iter288.ban``'s gauge face: the lower crossing of a
-    vertical, mm below the top), the gap jumps there and a wheel rolled or
-    yawed sinks into the rail in the brute force's search as in nothing
-    physical: those positions are expected to differ (xfail) until the
-    height is the top.
+    The undercut gauge face of ``rail_left_iter288.ban`` is held too: its
+    height is the top of the section, so the gap has no jump there that a
+    wheel could sink through (before, those positions differed by up to mm).
     """
     surf, w, y0 = case(rail, wheel)
     bad = []
@@ -225,6 +194,4 @@ def test_first_touch_agrees_with_brute_force_on_measured_profiles(rail, wheel):
         diff, missing = compare(surf, w, y0, y_mm / 1000.0, roll, yaw)
         if abs(diff) >= 1e-6 or missing:
             bad.append((y_mm, ROTATIONS[r], diff, missing))
-    if bad and not height_is_the_top(surf, *measured_rail(rail)[1]):
-        pytest.xfail(f"{rail}: the surface's height is not the top of its undercut section; {bad}")
     assert not bad, (rail, wheel, bad)

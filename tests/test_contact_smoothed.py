@@ -189,8 +189,6 @@ def test_guard_rail_contact_with_smoothing_matches_contact_brute_force(shared):
     assert abs(raw.dz - contact_first_touch(32)) > 30e-6
 
 
-@pytest.mark.xfail(reason="first_touch misses the guard-rail minimum under 13 mrad yaw by 42 µm "
-                          "(issue 21: a search that misses nothing)", strict=False)
 def test_guard_rail_first_touch_finds_the_brute_force_minimum(shared):
     surf, wheel, y, kw, _ = setup(shared, 32)
     fast = first_touch(surf, wheel, 0.5, y, **kw)

@@ -276,7 +276,9 @@ def test_symmetric_wheelset_on_symmetric_track():
     t = ss.contact_geometry(rails, ws, [1.5], np.concatenate([-y[::-1], [0.0], y]))
     dr, roll, dz = t.delta_r[0], t.roll[0], t.dz[0]
     assert abs(dr[4]) < 1e-12 and abs(roll[4]) < 1e-12
-    assert np.allclose(dr[:4], -dr[5:][::-1], atol=1e-9, rtol=0)
+    # Δr to 1e-8: each search stops where the gap is within 1e-12 m of its minimum, which places a flange
+    # contact (where r changes by ~3 mm per mm across the profile) a few nm apart in the two mirrored searches
+    assert np.allclose(dr[:4], -dr[5:][::-1], atol=1e-8, rtol=0)
     assert np.allclose(roll[:4], -roll[5:][::-1], atol=1e-9, rtol=0)
     assert np.allclose(dz[:4], dz[5:][::-1], atol=1e-9, rtol=0)
     # the left contact at y mirrors the right one at −y, each in its own rail's frame
