@@ -717,6 +717,20 @@ def _step(span):
     return 10.0 ** np.floor(np.log10(span / 500.0))
 
 
+def _position_sliders(S, y, S_range, y_range, S_step, y_step):
+    """The S and y sliders of a wheel or wheelset position, as keyword arguments of :class:`Interactive`.
+
+    S defaults to the middle of ``S_range`` and ``S_step`` to :func:`_step` of
+    its span; the S readout shows as many decimals as the step has.
+    """
+    lo, hi = (float(v) for v in S_range)
+    S = 0.5 * (lo + hi) if S is None else float(S)
+    S_step = _step(hi - lo) if S_step is None else S_step
+    digits = max(int(-np.floor(np.log10(S_step))), 0)
+    return {"S": slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
+            "y": slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f")}
+
+
 def contact_widget(surface, wheel, S=None, y=0.0, *, S_range=None, y_range=(-0.01, 0.01), S_step=None,
                    y_step=1e-4, near=0.0005):
     """Sliders for the wheel's track position S and lateral shift y over a running surface (notebook 09).
@@ -741,17 +755,11 @@ def contact_widget(surface, wheel, S=None, y=0.0, *, S_range=None, y_range=(-0.0
     Interactive
         Calls :func:`~switchsurf.course.views.show_contact`; ``result`` is its dict.
     """
-    lo, hi = surface.S_range if S_range is None else S_range
-    lo, hi = float(lo), float(hi)
-    S = 0.5 * (lo + hi) if S is None else float(S)
-    S_step = _step(hi - lo) if S_step is None else S_step
-    digits = max(int(-np.floor(np.log10(S_step))), 0)
     return Interactive(
         show_contact,
         surface=fixed(surface),
         wheel=fixed(wheel),
-        S=slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
-        y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
+        **_position_sliders(S, y, surface.S_range if S_range is None else S_range, y_range, S_step, y_step),
         near=fixed(near),
         ds=fixed(1e-3),
     )
@@ -781,16 +789,11 @@ def wheelset_widget(rails, wheelset, S=None, y=0.0, *, S_range=None, y_range=(-0
     Interactive
         Calls :func:`~switchsurf.course.views.show_wheelset`; ``result`` is its dict.
     """
-    lo, hi = (float(v) for v in (rails.S_range if S_range is None else S_range))
-    S = 0.5 * (lo + hi) if S is None else float(S)
-    S_step = _step(hi - lo) if S_step is None else S_step
-    digits = max(int(-np.floor(np.log10(S_step))), 0)
     return Interactive(
         show_wheelset,
         rails=fixed(rails),
         wheelset=fixed(wheelset),
-        S=slider(S, lo, hi, S_step, "S (m)", f".{digits}f"),
-        y=slider(y, float(y_range[0]), float(y_range[1]), y_step, "y (m)", ".4f"),
+        **_position_sliders(S, y, rails.S_range if S_range is None else S_range, y_range, S_step, y_step),
     )
 
 
