@@ -18,8 +18,8 @@ import urllib.request
 
 import pytest
 
-from conftest import NOTEBOOK_LOAD_TIMEOUT, REPO, SCREENSHOTS, UPDATE_TIMEOUT
-from test_browser_lab import KERNEL_READY_TIMEOUT, Failure, wait_for_kernel
+from conftest import NOTEBOOK_LOAD_TIMEOUT, UPDATE_TIMEOUT
+from test_browser_lab import KERNEL_READY_TIMEOUT, open_in_lab
 
 NOTEBOOK = "08-real-crossing.ipynb"
 KEY = "8.2"
@@ -84,20 +84,7 @@ def own_session(lab_server):
 def test_lab_exercise_8_2_says_not_yet_then_right(page, lab_server, own_session, request):
     from playwright.sync_api import Error, expect
 
-    assert (lab_server.root / NOTEBOOK).read_bytes() == (REPO / "notebooks" / NOTEBOOK).read_bytes()
-    shots = SCREENSHOTS / re.sub(r"[^\w.-]+", "_", request.node.name)
-    shots.mkdir(parents=True, exist_ok=True)
-    page.set_default_timeout(UPDATE_TIMEOUT)
-    failed = Failure(page, lab_server, shots)
-
-    try:
-        page.goto(lab_server.tree_url(NOTEBOOK), wait_until="commit", timeout=NOTEBOOK_LOAD_TIMEOUT)
-        expect(page.locator(".jp-NotebookPanel .jp-Cell").first).to_be_visible(timeout=NOTEBOOK_LOAD_TIMEOUT)
-        wait_for_kernel(lab_server, time.monotonic() + KERNEL_READY_TIMEOUT)
-        expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).to_have_count(
-            1, timeout=UPDATE_TIMEOUT)
-    except (AssertionError, Error, TimeoutError) as exc:
-        raise failed(f"{NOTEBOOK} did not open with a ready kernel", exc) from None
+    shots, failed = open_in_lab(page, lab_server, NOTEBOOK, request)
 
     try:
         imports = code_cell(page, "import switchsurf as ss")

@@ -72,24 +72,34 @@ def wait_for_kernel(server, deadline):
         time.sleep(0.2)
 
 
-def test_lab_runs_notebook_05_and_its_point_follows_the_t_slider(page, lab_server, demo_surface, request):
+def open_in_lab(page, lab_server, notebook, request):
+    """Open ``notebook`` (the repository's own, copied) in JupyterLab and wait for its settled, idle kernel.
+
+    Returns ``(shots, failed)``: the test's screenshot folder and its :class:`Failure`.
+    """
     from playwright.sync_api import Error, expect
 
-    assert (lab_server.root / NOTEBOOK).read_bytes() == (REPO / "notebooks" / NOTEBOOK).read_bytes()
+    assert (lab_server.root / notebook).read_bytes() == (REPO / "notebooks" / notebook).read_bytes()
     shots = SCREENSHOTS / re.sub(r"[^\w.-]+", "_", request.node.name)
     shots.mkdir(parents=True, exist_ok=True)
     page.set_default_timeout(UPDATE_TIMEOUT)
     failed = Failure(page, lab_server, shots)
-    nb = NotebookPage(page=page, name=request.node.name, shots=shots)
-
     try:
-        page.goto(lab_server.tree_url(NOTEBOOK), wait_until="commit", timeout=NOTEBOOK_LOAD_TIMEOUT)
+        page.goto(lab_server.tree_url(notebook), wait_until="commit", timeout=NOTEBOOK_LOAD_TIMEOUT)
         expect(page.locator(".jp-NotebookPanel .jp-Cell").first).to_be_visible(timeout=NOTEBOOK_LOAD_TIMEOUT)
         wait_for_kernel(lab_server, time.monotonic() + KERNEL_READY_TIMEOUT)
         expect(page.locator('.jp-Notebook-ExecutionIndicator[data-status="idle"]')).to_have_count(
             1, timeout=UPDATE_TIMEOUT)
     except (AssertionError, Error, TimeoutError) as exc:
-        raise failed(f"{NOTEBOOK} did not open with a ready kernel", exc) from None
+        raise failed(f"{notebook} did not open with a ready kernel", exc) from None
+    return shots, failed
+
+
+def test_lab_runs_notebook_05_and_its_point_follows_the_t_slider(page, lab_server, demo_surface, request):
+    from playwright.sync_api import Error, expect
+
+    shots, failed = open_in_lab(page, lab_server, NOTEBOOK, request)
+    nb = NotebookPage(page=page, name=request.node.name, shots=shots)
     page.screenshot(path=str(shots / "00-opened.png"))
 
     try:
