@@ -53,7 +53,7 @@ import switchsurf as ss
 from switchsurf.contact import contact_scan, first_touch, read_wheel
 from switchsurf.contact.brute import first_touch_brute
 
-from _timing import best_interleaved, machine
+from _timing import best_interleaved, machine, ndbspline_like, points_on_rail
 
 DATA = pathlib.Path(ss.__file__).resolve().parent / "data" / "contact"
 
@@ -239,17 +239,6 @@ def transfers():
           "y = " + ", ".join(f"{c.y * 1e3:.2f}" for c in t.contacts) + " mm")
 
 
-def _ndbspline_like(n_S, n_v, n, rng):
-    """A cubic tensor NdBSpline of n_S × n_v coefficients and n query points, value and gradient."""
-    from scipy.interpolate import NdBSpline
-
-    tS = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_S - 2), [1.0] * 3])
-    tv = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_v - 2), [1.0] * 3])
-    spl = NdBSpline((tS, tv), rng.standard_normal((n_S, n_v)), 3)
-    xi = rng.uniform(0, 1, (n, 2))
-    return lambda: (spl(xi), spl(xi, nu=(1, 0)), spl(xi, nu=(0, 1)))
-
-
 def heights(quick):
     """Height with its gradient per point in both modes, against NdBSpline value + gradient."""
     rng = np.random.default_rng(0)
@@ -262,13 +251,9 @@ def heights(quick):
     print("\n4. height(S, y, gradient=True), points where there is rail:")
     for name, surf, n_S, n_v in (("parts mode, uk_interrupt_v2", parts, parts.n_sections, parts.n_points),
                                  ("thesis mode, complete demo switch", thesis, thesis.n_sections, 600)):
-        S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], 4 * n)
-        b = surf.segment_boundaries(S)
-        y = rng.uniform(np.nanmin(b, axis=1), np.nanmax(b, axis=1))
-        keep = np.isfinite(surf.height(S, y))
-        S, y = S[keep][:n], y[keep][:n]
+        S, y = points_on_rail(surf, n, rng)
         t_h, t_b = best_interleaved([lambda: surf.height(S, y, gradient=True),
-                                     _ndbspline_like(n_S, n_v, S.size, rng)], repeat)
+                                     ndbspline_like(n_S, n_v, S.size, rng)], repeat)
         goal = "goal <= 4" if surf is parts else "goal <= 1.5"
         print(f"   {name}: {t_h / S.size * 1e6:.2f} us/point; NdBSpline value+gradient "
               f"{t_b / S.size * 1e6:.2f} us/point; ratio {t_h / t_b:.2f} {goal}")

@@ -31,7 +31,7 @@ import numpy as np
 
 import switchsurf as ss
 
-from _timing import best_interleaved, machine
+from _timing import best_interleaved, machine, ndbspline_like, points_on_rail
 
 
 class TimedHeight:
@@ -73,16 +73,6 @@ def demo_pair():
     return ss.RailPair.by_gauge(left, right, gauge=1.435, depth=0.014), ws, right
 
 
-def _ndbspline(n_S, n_v, n, rng):
-    from scipy.interpolate import NdBSpline
-
-    tS = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_S - 2), [1.0] * 3])
-    tv = np.concatenate([[0.0] * 3, np.linspace(0, 1, n_v - 2), [1.0] * 3])
-    spl = NdBSpline((tS, tv), rng.standard_normal((n_S, n_v)), 3)
-    xi = rng.uniform(0, 1, (n, 2))
-    return lambda: (spl(xi), spl(xi, nu=(1, 0)), spl(xi, nu=(0, 1)))
-
-
 def table(quick):
     rails, ws, right = demo_pair()
     lo, hi = rails.S_range
@@ -90,7 +80,7 @@ def table(quick):
     y = np.linspace(-0.006, 0.006, 9 if quick else 11)
     rng = np.random.default_rng(0)
     n_base = 100_000
-    base = _ndbspline(right.n_sections, 600, n_base, rng)
+    base = ndbspline_like(right.n_sections, 600, n_base, rng)
     t_table, t_base = best_interleaved([lambda: ss.contact_geometry(rails, ws, S, y), base], 2 if quick else 3)
     n = S.size * y.size
     rate = n / t_table
@@ -123,13 +113,9 @@ def heights(quick):
     track, sections = ss.demo.load()
     incoming, outgoing = ss.demo.load_end_profiles()
     surf = ss.SwitchSurface(track.right, sections, incoming=incoming, outgoing=outgoing)
-    S = rng.uniform(surf.S_sections[0], surf.S_sections[-1], 4 * n)
-    b = surf.segment_boundaries(S)
-    y = rng.uniform(np.nanmin(b, axis=1), np.nanmax(b, axis=1))
-    keep = np.isfinite(surf.height(S, y))
-    S, y = S[keep][:n], y[keep][:n]
+    S, y = points_on_rail(surf, n, rng)
     t_h, t_b = best_interleaved([lambda: surf.height(S, y, gradient=True),
-                                 _ndbspline(surf.n_sections, 600, S.size, rng)], 3 if quick else 5)
+                                 ndbspline_like(surf.n_sections, 600, S.size, rng)], 3 if quick else 5)
     print(f"3. thesis-mode height(gradient=True) on the demo switch: {t_h / S.size * 1e6:.2f} us/point, "
           f"{t_h / t_b:.2f} x NdBSpline value+gradient")
 
