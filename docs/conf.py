@@ -61,7 +61,8 @@ templates_path = ["_templates"]
 nitpicky = True
 # Other projects' objects are named but not linked: the site is built without
 # a network, so their inventories (intersphinx) cannot be fetched.
-nitpick_ignore_regex = [(r"py:.*", r"(scipy|numpy|matplotlib|ipywidgets|IPython|nbformat|nbclient)(\..*)?")]
+nitpick_ignore_regex = [(r"py:.*", r"(scipy|numpy|matplotlib|ipywidgets|IPython|nbformat|nbclient|dask"
+                                 r"|concurrent|warnings)(\..*)?")]
 
 # ---------------------------------------------------------------- HTML
 
