@@ -123,7 +123,7 @@ from ..polynomials import hermite_basis
 from ..segments import segment_name
 from ..validate import beyond, choice, count, real, whole_numbers, within
 from . import geometry as geo
-from .blend import departure_rate, slope_decay_length, vertical_blend
+from .blend import departure_rate, lateral_blend, slope_decay_length, vertical_blend
 
 __all__ = ["RunningSurface", "check_surface", "SurfaceGrid", "end_blend", "S_SLACK", "T_SLACK"]
 
@@ -435,7 +435,7 @@ class RunningSurface(abc.ABC):
         return S.shape, self._check_S(S.ravel()), y.ravel()
 
     # --------------------------------------------------------------- ends
-    def _with_end_blends(self, kernel, seg, t, S, nt, nS, targets=(None, None)):
+    def _with_end_blends(self, kernel, seg, t, S, nt, nS, targets=(None, None), lateral=False):
         """Local derivatives with the ends, from a kernel valid between the sections.
 
         ``kernel(seg, t, S, nt, nS)`` evaluates for S within the sections.
@@ -463,6 +463,10 @@ class RunningSurface(abc.ABC):
             t-derivatives, NaN for the segments it lacks; with ``near`` and
             ``graph`` (:class:`~switchsurf.surfaces.blend.Graph`) and
             ``decay`` (the length a, m) it is blended into vertically.
+        lateral : bool
+            Only y is wanted (:meth:`_lateral`): in a vertical blend z is
+            left NaN and its compositions are not evaluated; y is the same
+            number as with z.
         """
         lo, hi = float(self.S_sections[0]), float(self.S_sections[-1])
         S_in = np.clip(S, lo, hi)
@@ -477,7 +481,8 @@ class RunningSurface(abc.ABC):
             p_e, d_e = E[:, :, 0], side * E[:, :, 1]            # slope along the distance from S_e
             target = targets[k]
             if target is not None and getattr(target, "near", None) is not None:
-                out[mask] = self._vertical_blend(E, target, seg[mask], t[mask], np.abs(S[mask] - S_e), side, nt, nS)
+                out[mask] = self._vertical_blend(E, target, seg[mask], t[mask], np.abs(S[mask] - S_e), side, nt, nS,
+                                                 lateral)
                 continue
             if target is None:
                 L, P = self.blend_length[k], p_e
@@ -492,16 +497,20 @@ class RunningSurface(abc.ABC):
             out[mask] = o
         return out
 
-    def _vertical_blend(self, E, target, seg, t, s, side, nt, nS):
+    def _vertical_blend(self, E, target, seg, t, s, side, nt, nS, lateral=False):
         """The blend into an end profile with graphs z(y) (:mod:`switchsurf.surfaces.blend`):
-        (Q, nt + 1, nS + 1, 2) at distance s from the end section, its sweep from s >= L on."""
+        (Q, nt + 1, nS + 1, 2) at distance s from the end section, its sweep from s >= L on;
+        ``lateral``: y alone within the zone (z NaN there)."""
         L = abs(target.S - self._spline_range[0 if side < 0 else 1])
         P = target.jet(seg, t, nt)
         o = np.zeros(E.shape[:2] + (nS + 1, 2))
         o[:, :, 0] = P
         o[~np.isfinite(P[:, 0, 0])] = np.nan
         inside = (s < L) & np.isfinite(P[:, 0, 0])
-        if np.any(inside):
+        if np.any(inside) and lateral:
+            o[inside, ..., 0] = lateral_blend(E[inside], P[inside], s[inside], L, target.decay, side, nt, nS)
+            o[inside, ..., 1] = np.nan
+        elif np.any(inside):
             o[inside] = vertical_blend(E[inside], P[inside], s[inside], L, target.decay, side, target.near,
                                        target.graph, nt, nS)
         return o
@@ -855,12 +864,18 @@ class RunningSurface(abc.ABC):
         j, i = np.unravel_index(int(np.nanargmax(ang)), ang.shape)
         return float(ang[j, i]), int(j), float(S[i])
 
+    def _lateral(self, seg, t, S, nt):
+        """y and its t-derivatives 0..nt at checked, flat queries: (Q, nt + 1), the numbers of
+        ``_local(seg, t, S, nt, 0)[:, :, 0, 0]``. What finding a point at a given y needs; a mode
+        that can skip z there overrides it."""
+        return self._local(seg, t, S, nt, 0)[:, :, 0, 0]
+
     def _segment_ends_at(self, S):
         """y (m) at t = 0 and t = 1 of every segment at flat S: (Q, m, 2); NaN where absent."""
         m = self.n_segments
         seg = np.repeat(np.arange(m), 2 * S.size)
         t = np.tile(np.repeat([0.0, 1.0], S.size), m)
-        y = self._local(seg, t, np.tile(S, 2 * m), 0, 0)[:, 0, 0, 0]
+        y = self._lateral(seg, t, np.tile(S, 2 * m), 0)[:, 0]
         return np.moveaxis(y.reshape(m, 2, S.size), -1, 0)
 
     def segment_boundaries(self, S):
@@ -897,18 +912,7 @@ class RunningSurface(abc.ABC):
 
         The general default; a mode that finds (seg, t) more directly overrides it (module
         docstring, "What a mode supplies")."""
-        ends = self._segment_ends_at(S)                       # (Q, m, 2)
-        lo, hi = ends.min(axis=-1), ends.max(axis=-1)
-        q, seg = np.nonzero((y[:, None] >= lo) & (y[:, None] <= hi))   # candidate pairs, by query
-        y0, y1 = ends[q, seg, 0], ends[q, seg, 1]
-        t = np.clip(np.where(y1 != y0, (y[q] - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
-        Sq, yq = S[q], y[q]
-        for _ in range(50):
-            D = self._local(seg, t, Sq, 1, 0)
-            r = D[:, 0, 0, 0] - yq
-            if np.all(np.abs(r) <= 1e-15):
-                break
-            t = np.clip(t - r / D[:, 1, 0, 0], 0.0, 1.0)
+        q, seg, t, Sq, _ = self._candidates(S, y)
         best_seg = np.full(S.size, -1)
         best_t = np.full(S.size, np.nan)
         if q.size:
@@ -917,11 +921,46 @@ class RunningSurface(abc.ABC):
             multi = np.bincount(q, minlength=S.size)[q] > 1
             if np.any(multi):
                 z[multi] = self._local(seg[multi], t[multi], Sq[multi], 0, 0)[:, 0, 0, 1]
-            # the highest candidate of each query: sort by (query, z) and keep each query's last
-            order = np.lexsort((z, q))
-            last = order[np.r_[q[order][1:] != q[order][:-1], True]]
+            last = _highest(q, z)
             best_seg[q[last]], best_t[q[last]] = seg[last], t[last]
         return best_seg, best_t
+
+    def _candidates(self, S, y, nd=None):
+        """The candidate (query, segment) pairs of :meth:`_locate` and their t, solved; with ``nd``
+        also the local jet D (orders nd in S, max(nd, 1) or nd in t) at each.
+
+        Newton's steps evaluate y alone (:meth:`_lateral`), but the first one, when ``nd`` is
+        given, evaluates the whole jet: for a y-linear t the first step is exact, and that jet is
+        the answer (the same numbers as a jet evaluated afterwards at the same t).
+
+        Returns
+        -------
+        q, seg, t, Sq : ndarray, shape (K,)
+            Query index, segment, t and S of each candidate, by query.
+        D : ndarray, shape (K, ..., 2) or None
+            The jet at the candidates (None without ``nd``).
+        """
+        ends = self._segment_ends_at(S)                       # (Q, m, 2)
+        lo, hi = ends.min(axis=-1), ends.max(axis=-1)
+        q, seg = np.nonzero((y[:, None] >= lo) & (y[:, None] <= hi))   # candidate pairs, by query
+        y0, y1 = ends[q, seg, 0], ends[q, seg, 1]
+        t = np.clip(np.where(y1 != y0, (y[q] - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
+        Sq, yq = S[q], y[q]
+        D = None
+        for k in range(50):
+            if k == 0 and nd is not None:
+                D = self._local(seg, t, Sq, max(nd, 1), nd)
+                Y = D[:, :2, 0, 0]
+            else:
+                Y = self._lateral(seg, t, Sq, 1)
+            r = Y[:, 0] - yq
+            if np.all(np.abs(r) <= 1e-15):
+                break
+            t = np.clip(t - r / Y[:, 1], 0.0, 1.0)
+            D = None
+        if nd is not None and D is None:
+            D = self._local(seg, t, Sq, nd, nd)
+        return q, seg, t, Sq, D
 
     def locate(self, S, y, *, missing="raise"):
         """Segment and t of the surface point at lateral position y (track frame).
@@ -998,11 +1037,14 @@ class RunningSurface(abc.ABC):
         The general default (the jet at the point :meth:`_locate` finds); a mode that solves for
         the height more directly overrides it (module docstring, "What a mode supplies").
         """
-        seg, t = self._locate(S, y)
-        ok = seg >= 0
         nd = 1 if gradient else 0
-        D = self._local(seg[ok], t[ok], S[ok], nd, nd) if np.any(ok) else np.zeros((0, nd + 1, nd + 1, 2))
-        return geo.height_from_jet(ok, D, gradient)
+        q, _, _, _, D = self._candidates(S, y, nd)
+        ok = np.zeros(S.size, dtype=bool)
+        if not q.size:
+            return geo.height_from_jet(ok, np.zeros((0, nd + 1, nd + 1, 2)), gradient)
+        last = _highest(q, D[:, 0, 0, 1])
+        ok[q[last]] = True
+        return geo.height_from_jet(ok, D[last], gradient)
 
     # ------------------------------------------------------------- grids
     def grid(self, n_t=21, n_S=201, S=None, segments=None):
@@ -1046,6 +1088,13 @@ class RunningSurface(abc.ABC):
         return SurfaceGrid(t=t, S=S, points=g["r"].reshape(shape + (3,)),
                            normals=self._unit_normal(seg, g["r_t"], g["r_S"]).reshape(shape + (3,)),
                            local=g["D"][:, 0, 0].reshape(shape + (2,)))
+
+
+def _highest(q, z):
+    """Index of each query's highest candidate (the later one on a tie), by query: sort by
+    (query, z) and keep each query's last."""
+    order = np.lexsort((z, q))
+    return order[np.r_[q[order][1:] != q[order][:-1], True]]
 
 
 def check_surface(surface, name="surface", *, error=SurfaceError):

@@ -55,7 +55,7 @@ import numpy as np
 from ..polynomials import hermite_basis, horner
 
 __all__ = ["END_SLOPE_DEPARTURE", "slope_decay_length", "departure_rate", "Graph", "smoothstep",
-           "slope_blend", "vertical_blend"]
+           "slope_blend", "vertical_blend", "lateral_blend"]
 
 #: The most (m) the slope term c·g_a of the blend into an end profile may add to the height along
 #: constant y: its length a is shortened until |c|·4a/27 stays below this (:func:`slope_decay_length`).
@@ -295,23 +295,71 @@ def vertical_blend(E, P, s, L, a, side, near, far, nt, nS):
         per metre of S), the S-derivatives along S (side·∂/∂s).
     """
     Ye, Ze = _taylor_t(E[:, :, 0, 0]), _taylor_t(E[:, :, 0, 1])
-    YS, ZS = _taylor_t(side * E[:, :, 1, 0]), _taylor_t(side * E[:, :, 1, 1])
-    YP = _taylor_t(P[:, :, 0])
-    c = ZS - _mul(_compose(near, Ye, 1), YS)               # ∂z/∂S at constant y, along s
+    ZS = _taylor_t(side * E[:, :, 1, 1])
+    c = ZS - _mul(_compose(near, Ye, 1), _taylor_t(side * E[:, :, 1, 0]))   # ∂z/∂S at constant y, along s
     delta = Ze - _compose(near, Ye)
-    pad = ((0, 0), (0, 0), (0, nS))
-    Ye, YS, YP, c, delta = (np.pad(X, pad) for X in (Ye, YS, YP, c, delta))
-    H = _taylor_s(smoothstep(s, L, nS))
-    G = _taylor_s(slope_blend(s, a, nS))
-    # a t-only times an s-only polynomial is their outer product
-    ts = lambda X, Y: X[:, :, :1] * Y[:, :1, :]            # noqa: E731
-    y = Ye + ts(YS, G) + ts(YP - Ye, H)
+    c, delta = (_pad_s(X, nS) for X in (c, delta))
+    y, H, G = _lateral_taylor(E, P, s, L, a, side, nS)
     rest = -H
     rest[:, 0, 0] += 1.0                                   # 1 − h
     z_near = _compose(near, y)
     H2 = np.zeros_like(y)
     H2[:, :1, :] = H                                       # h as a polynomial in (t, s): no t terms
-    z = z_near + _mul(H2, _compose(far, y) - z_near) + ts(delta, rest) + ts(c, G)
-    fac = np.array([[math.factorial(i) * math.factorial(j) * side ** j for j in range(nS + 1)]
-                    for i in range(nt + 1)])
+    z = z_near + _mul(H2, _compose(far, y) - z_near) + _ts(delta, rest) + _ts(c, G)
+    fac = _factorials(nt, nS, side)
     return np.stack([y * fac, z * fac], axis=-1)
+
+
+def lateral_blend(E, P, s, L, a, side, nt, nS):
+    """The lateral place y alone in a blend zone into an end profile: :func:`vertical_blend`'s y, number for number.
+
+    What finding the point at a given y needs (the segment ends, Newton's
+    steps on y(t, S) = y), without the heights and their compositions.
+
+    Parameters
+    ----------
+    E : ndarray, shape (Q, nt + 1, >= 2, 2)
+        The inner surface's derivatives at the end section, as for :func:`vertical_blend`.
+    P : ndarray, shape (Q, nt + 1, 2)
+        The end profile's point and t-derivatives.
+    s : ndarray, shape (Q,)
+        Distance from the end section, 0 <= s < L (m).
+    L, a : float
+        Blend zone length and slope decay length (m), a <= L.
+    side : {-1.0, 1.0}
+        −1 before the first section, +1 after the last.
+    nt, nS : int
+        Orders wanted in t and in S (each <= 2).
+
+    Returns
+    -------
+    ndarray, shape (Q, nt + 1, nS + 1)
+        ∂^(i+j)y/∂t^i ∂S^j at each query (m, per unit t, per metre of S).
+    """
+    return _lateral_taylor(E, P, s, L, a, side, nS)[0] * _factorials(nt, nS, side)
+
+
+def _pad_s(X, nS):
+    """A t-only Taylor polynomial (Q, A + 1, 1) widened with zero s-terms to (Q, A + 1, nS + 1)."""
+    out = np.zeros(X.shape[:2] + (nS + 1,))
+    out[:, :, :1] = X
+    return out
+
+
+def _ts(X, Y):
+    """A t-only times an s-only Taylor polynomial: their outer product."""
+    return X[:, :, :1] * Y[:, :1, :]
+
+
+def _factorials(nt, nS, side):
+    """i!·j!·side^j: Taylor coefficients → derivatives along S (Q broadcast)."""
+    return np.array([[math.factorial(i) * math.factorial(j) * side ** j for j in range(nS + 1)]
+                     for i in range(nt + 1)])
+
+
+def _lateral_taylor(E, P, s, L, a, side, nS):
+    """y(t, s) = y_e + y_S·g_a + (y_P − y_e)·h as a Taylor polynomial (Q, nt + 1, nS + 1), with h and g_a (Q, 1, nS + 1)."""
+    Ye, YS, YP = (_pad_s(_taylor_t(X), nS) for X in (E[:, :, 0, 0], side * E[:, :, 1, 0], P[:, :, 0]))
+    H = _taylor_s(smoothstep(s, L, nS))
+    G = _taylor_s(slope_blend(s, a, nS))
+    return Ye + _ts(YS, G) + _ts(YP - Ye, H), H, G

@@ -468,6 +468,11 @@ class SwitchSurface(RunningSurface):
         """Local derivatives D[q, a, b, c] = ∂^(a+b) p_c/∂t^a ∂S^b, the ends included."""
         return self._with_end_blends(self._kernel, seg, t, S, nt, nS, (self.incoming, self.outgoing))
 
+    def _lateral(self, seg, t, S, nt):
+        """y and its t-derivatives (Q, nt + 1): in a blend zone into an end profile without its heights."""
+        return self._with_end_blends(self._kernel, seg, t, S, nt, 0, (self.incoming, self.outgoing),
+                                     lateral=True)[:, :, 0, 0]
+
     # ------------------------------------------------------- locate, height
     def _locate(self, S, y):
         """Segment and t at flat (S, y): in closed form between the sections when the surface is a
