@@ -35,8 +35,9 @@ the minimum moves with the minimiser's partial derivative)
     d dz/dθ = −n_h · (e_x × (X − C)),     n_h = (−∂h/∂x, −∂h/∂y, 1),
 
 n_h taken from the contact's normal. The root is found by Newton steps
-safeguarded by a bracket (bisection whenever a step would leave it), every
-position on its own: a table's positions are solved together, and each
+until a sign change brackets it, then by the root of the cubic through the
+values and slopes at the bracket's ends (bisection whenever that would
+leave it), every position on its own: a table's positions are solved together, and each
 one's result is the same whatever the others (bit for bit), so a table
 split over processes is identical to the one-process table.
 
@@ -66,6 +67,7 @@ import numpy as np
 from scipy import optimize
 
 from ..errors import DomainError
+from ..polynomials import hermite_cubic, horner_derivs
 from ..rotation import Rx, Rz
 from ..surfaces.base import check_surface
 from ..track import Track
@@ -720,9 +722,11 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     """dz and roll of the wheelset at n positions, each position solved on its own (module docstring).
 
     Newton steps on f(θ) = dz_l(θ) − dz_r(θ) with its closed-form slope,
-    from θ = 0; once a sign change of f is known, a step that would leave
-    the bracket is replaced by bisection; before, steps are at most
-    :data:`MAX_STEP`. A position is done when |f| <= :data:`LIFT_TOL` or its
+    from θ = 0, at most :data:`MAX_STEP`, until a sign change of f is known;
+    then the root of the cubic Hermite interpolant between the bracket's
+    ends (:func:`hermite_root`: the slope grows along the roll where a
+    contact climbs a flange, and Newton's step from θ = 0 overshoots), or
+    bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
     bracket is as narrow as rounding allows; its touches are those of that
     last evaluation.
 
@@ -749,8 +753,8 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     n = S.size
     frames = rails.frames(S)
     theta = np.zeros(n)
-    pos = np.full(n, np.nan)                 # a roll where f > 0 (the left wheel needs more lift)
-    neg = np.full(n, np.nan)                 # a roll where f < 0
+    pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
+    neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
     left, right = [None] * n, [None] * n
     dz = np.full(n, np.nan)
     its = np.zeros(n, dtype=int)
@@ -766,9 +770,9 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         for j, i in enumerate(active.tolist()):
             left[i], right[i] = L.touches[j], R.touches[j]
         dz[active] = 0.5 * (L.dz + R.dz)
-        pos[active] = np.where(f > 0, th, pos[active])
-        neg[active] = np.where(f < 0, th, neg[active])
-        a, b = pos[active], neg[active]
+        pos[:, active] = np.where(f > 0, [th, f, fp], pos[:, active])
+        neg[:, active] = np.where(f < 0, [th, f, fp], neg[:, active])
+        a, b = pos[0, active], neg[0, active]
         bracketed = np.isfinite(a) & np.isfinite(b)
         width = np.where(bracketed, np.abs(a - b), np.inf)
         done = (np.abs(f) <= LIFT_TOL) | (width <= 4e-16 * np.maximum(1.0, np.abs(th)))
@@ -779,8 +783,9 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         guess = np.where(np.isfinite(newton) & (fp < 0), newton, th + f / (2.0 * ws.half))
         guess = th + np.clip(guess - th, -MAX_STEP, MAX_STEP)
         lo, hi = np.fmin(a, b), np.fmax(a, b)
-        inside = np.isfinite(newton) & (newton > lo) & (newton < hi)
-        step = np.where(bracketed, np.where(inside, newton, 0.5 * (lo + hi)), guess)
+        cubic = hermite_root(pos[:, active], neg[:, active])
+        inside = np.isfinite(cubic) & (cubic > lo) & (cubic < hi)
+        step = np.where(bracketed, np.where(inside, cubic, 0.5 * (lo + hi)), guess)
         theta[active] = np.where(done, th, step)
         active = active[~done]
     if active.size:
@@ -789,6 +794,39 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
                            f"y = {y[i]:.6g} m (last roll {theta[i]:.6g} rad)", S=float(S[i]),
                            fix="check that both wheels stand on their rails there")
     return WheelsetSolution(dz, theta, left, right, its)
+
+
+def hermite_root(a, b, steps=8):
+    """The root of the cubic Hermite interpolant of f between two rolls where f has opposite signs.
+
+    The cubic through the values and slopes at both ends of the bracket
+    (:func:`~switchsurf.polynomials.hermite_cubic`), its root by Newton's
+    steps from the secant's, kept within the bracket: where f′ changes
+    along the roll (a contact moving up a flange) it lands much nearer the
+    root than a Newton step from either end.
+
+    Parameters
+    ----------
+    a, b : ndarray, shape (3, n)
+        Roll (rad), f (m) and f′ (m/rad) at the two ends; NaN where there is
+        no bracket.
+    steps : int
+        Newton steps on the cubic.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        The roll (rad) within [a, b]; NaN where there is no bracket.
+    """
+    h = b[0] - a[0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c = hermite_cubic(h, a[1], a[2], b[1], b[2])
+        x = -a[1] * h / (b[1] - a[1])
+        lo, hi = np.fmin(0.0, h), np.fmax(0.0, h)
+        for _ in range(steps):
+            p = horner_derivs(c, x, 1)
+            x = np.clip(x - p[0] / p[1], lo, hi)
+    return a[0] + x
 
 
 def check_positions(rails, ws, S, y, yaw):
