@@ -36,8 +36,8 @@ the minimum moves with the minimiser's partial derivative)
 
 n_h taken from the contact's normal. The root is found by Newton steps
 until a sign change brackets it, then by the root of the cubic through the
-values and slopes at the bracket's ends (bisection whenever that would
-leave it), every position on its own: a table's positions are solved together, and each
+values and slopes of the last two evaluations (bisection whenever that
+would leave the bracket), every position on its own: a table's positions are solved together, and each
 one's result is the same whatever the others (bit for bit), so a table
 split over processes is identical to the one-process table.
 
@@ -723,10 +723,10 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
 
     Newton steps on f(θ) = dz_l(θ) − dz_r(θ) with its closed-form slope,
     from θ = 0, at most :data:`MAX_STEP`, until a sign change of f is known;
-    then the root of the cubic Hermite interpolant between the bracket's
-    ends (:func:`hermite_root`: the slope grows along the roll where a
-    contact climbs a flange, and Newton's step from θ = 0 overshoots), or
-    bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
+    then the root of the cubic Hermite model through the last two
+    evaluations (:func:`hermite_root`: the slope grows along the roll where
+    a contact climbs a flange, and Newton's steps converge slowly there),
+    or bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
     bracket is as narrow as rounding allows; its touches are those of that
     last evaluation.
 
@@ -755,6 +755,7 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     theta = np.zeros(n)
     pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
     neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
+    prev = np.full((3, n), np.nan)           # the previous evaluation's roll, f and f′
     left, right = [None] * n, [None] * n
     dz = np.full(n, np.nan)
     its = np.zeros(n, dtype=int)
@@ -770,6 +771,9 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         for j, i in enumerate(active.tolist()):
             left[i], right[i] = L.touches[j], R.touches[j]
         dz[active] = 0.5 * (L.dz + R.dz)
+        now = np.array([th, f, fp])
+        cubic = hermite_root(now, prev[:, active])
+        prev[:, active] = now
         pos[:, active] = np.where(f > 0, [th, f, fp], pos[:, active])
         neg[:, active] = np.where(f < 0, [th, f, fp], neg[:, active])
         a, b = pos[0, active], neg[0, active]
@@ -783,7 +787,6 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         guess = np.where(np.isfinite(newton) & (fp < 0), newton, th + f / (2.0 * ws.half))
         guess = th + np.clip(guess - th, -MAX_STEP, MAX_STEP)
         lo, hi = np.fmin(a, b), np.fmax(a, b)
-        cubic = hermite_root(pos[:, active], neg[:, active])
         inside = np.isfinite(cubic) & (cubic > lo) & (cubic < hi)
         step = np.where(bracketed, np.where(inside, cubic, 0.5 * (lo + hi)), guess)
         theta[active] = np.where(done, th, step)
@@ -797,35 +800,36 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
 
 
 def hermite_root(a, b, steps=8):
-    """The root of the cubic Hermite interpolant of f between two rolls where f has opposite signs.
+    """The root of f's cubic Hermite model through its last two evaluations, nearest the last.
 
-    The cubic through the values and slopes at both ends of the bracket
+    The cubic through the values and slopes at both rolls
     (:func:`~switchsurf.polynomials.hermite_cubic`), its root by Newton's
-    steps from the secant's, kept within the bracket: where f′ changes
-    along the roll (a contact moving up a flange) it lands much nearer the
-    root than a Newton step from either end.
+    steps on it from Newton's step on f at ``a``: where f′ changes along
+    the roll (a contact moving up a flange) it lands much nearer the root
+    than Newton's step, whose error is f″·d²/(2f′). The caller keeps it
+    only where it falls strictly inside a bracket of the root.
 
     Parameters
     ----------
     a, b : ndarray, shape (3, n)
-        Roll (rad), f (m) and f′ (m/rad) at the two ends; NaN where there is
-        no bracket.
+        Roll (rad), f (m) and f′ (m/rad) at the last and at the previous
+        evaluation; NaN where there is none.
     steps : int
         Newton steps on the cubic.
 
     Returns
     -------
     ndarray, shape (n,)
-        The roll (rad) within [a, b]; NaN where there is no bracket.
+        The roll (rad); NaN (or anything, where the cubic has no root near
+        ``a``) where there is no previous evaluation.
     """
     h = b[0] - a[0]
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         c = hermite_cubic(h, a[1], a[2], b[1], b[2])
-        x = -a[1] * h / (b[1] - a[1])
-        lo, hi = np.fmin(0.0, h), np.fmax(0.0, h)
+        x = -a[1] / a[2]
         for _ in range(steps):
             p = horner_derivs(c, x, 1)
-            x = np.clip(x - p[0] / p[1], lo, hi)
+            x = x - p[0] / p[1]
     return a[0] + x
 
 
