@@ -114,8 +114,13 @@ def taylor(c, x, nu):
     for p in range(1, P):
         for r in range(min(nu, p), 0, -1):
             # d[r] is still zero when r == p: its first step is a copy
-            d[r] = d[r - 1] if r == p else d[r] * x + d[r - 1]
-        d[0] = d[0] * x + c[p]
+            if r == p:
+                d[r] = d[r - 1]
+            else:                              # in place: the same numbers, no temporaries
+                d[r] *= x
+                d[r] += d[r - 1]
+        d[0] *= x
+        d[0] += c[p]
     return d
 
 

@@ -404,11 +404,13 @@ class RunningSurface(abc.ABC):
             raise DomainError(f"t = {v!r} is outside [0, 1]{by}; t must lie in [0, 1], the relative place within a "
                               "segment", fix="use 0 <= t <= 1, and the next segment beyond")
         t = np.clip(t, 0.0, 1.0)
-        return seg.ravel(), t, self._check_S(S.ravel()), shape
+        return seg.ravel(), t, self._check_S(S.ravel(), real_checked=True), shape
 
-    def _check_S(self, S):
-        """S (flat, float) checked (real, finite, within :attr:`S_range`) and clipped to it."""
-        S = real(S, "S", error=DomainError, allow_nan=True, allow_inf=True)     # the range check below says
+    def _check_S(self, S, real_checked=False):
+        """S (flat, float) checked (real, finite, within :attr:`S_range`) and clipped to it;
+        ``real_checked``: S has been through ``real`` already (the range check is what is left)."""
+        if not real_checked:
+            S = real(S, "S", error=DomainError, allow_nan=True, allow_inf=True)     # the range check below says
         lo, hi = self.S_range
         bad = ~((S >= lo - S_SLACK) & (S <= hi + S_SLACK))
         if np.any(bad):
@@ -432,7 +434,7 @@ class RunningSurface(abc.ABC):
         except ValueError:
             raise DomainError(f"S and y do not broadcast together: shapes {np.shape(S)}, {np.shape(y)}",
                               fix="give arrays of one shape") from None
-        return S.shape, self._check_S(S.ravel()), y.ravel()
+        return S.shape, self._check_S(S.ravel(), real_checked=True), y.ravel()
 
     # --------------------------------------------------------------- ends
     def _with_end_blends(self, kernel, seg, t, S, nt, nS, targets=(None, None), lateral=False):
