@@ -384,9 +384,9 @@ class TensorPatch:
         """Number of stored polynomial coefficients of z (for size comparisons)."""
         return self.coef.size
 
-    def evaluate(self, seg, t, S, nt, nS, iS=None):
+    def evaluate(self, seg, t, S, nt, nS, iS=None, lateral=False):
         """Local derivatives D[q, a, b, c] for a ≤ nt, b ≤ nS (see module doc); ``iS``: the
-        S-intervals of the queries, when known.
+        S-intervals of the queries, when known; ``lateral``: y alone (z NaN).
 
         The t-interval is found by one search in the keys t + 2j of all
         segments; floating-point rounding of t + 2j is monotone, so a query
@@ -407,26 +407,31 @@ class TensorPatch:
         iS : ndarray of intp, shape (Q,), optional
             The S-intervals of the queries (:meth:`S_intervals`), when the
             caller knows them; found here otherwise.
+        lateral : bool
+            Only y is wanted (finding the point at a given y): z is left NaN
+            and its coefficients are not gathered; y is the same number.
 
         Returns
         -------
         ndarray, shape (Q, nt + 1, nS + 1, 2)
             D[q, a, b] = ∂^(a+b)(y, z)/∂t^a ∂S^b (m, per unit t, per metre of S).
         """
-        pos = np.searchsorted(self._keys, t + 2.0 * seg, side="right") - 1
-        pos = np.clip(pos, self._first[seg], self._last[seg])
         if iS is None:
             iS = self._S_interval(S)[0]
-        cell = pos * self.nS + iS
-        C = self.coef[:, :, cell]                                 # (P, R, Q)
-        du = t - self._t_left[pos]
         dv = S - self.S_knots[iS]
-        # Horner in S (over r) for every t-power, then in t (over p)
-        CS = horner_derivs(C.transpose(1, 0, 2), dv, nS)         # (nS+1, P, Q)
-        Z = horner_derivs(CS.transpose(1, 0, 2), du, nt)         # (nt+1, nS+1, Q)
-        Y = horner_derivs(self.ycoef[:, :, iS * self.m + seg].transpose(1, 0, 2), dv, nS)  # (nS+1, 2, Q)
         out = np.empty((nt + 1, nS + 1, 2, t.size))
-        out[:, :, 1] = Z
+        if lateral:
+            out[:, :, 1] = np.nan
+        else:
+            pos = np.searchsorted(self._keys, t + 2.0 * seg, side="right") - 1
+            pos = np.clip(pos, self._first[seg], self._last[seg])
+            cell = pos * self.nS + iS
+            C = self.coef[:, :, cell]                                 # (P, R, Q)
+            du = t - self._t_left[pos]
+            # Horner in S (over r) for every t-power, then in t (over p)
+            CS = horner_derivs(C.transpose(1, 0, 2), dv, nS)         # (nS+1, P, Q)
+            out[:, :, 1] = horner_derivs(CS.transpose(1, 0, 2), du, nt)   # (nt+1, nS+1, Q)
+        Y = horner_derivs(self.ycoef[:, :, iS * self.m + seg].transpose(1, 0, 2), dv, nS)  # (nS+1, 2, Q)
         out[0, :, 0] = Y[:, 0] + t * Y[:, 1]
         if nt >= 1:
             out[1, :, 0] = Y[:, 1]

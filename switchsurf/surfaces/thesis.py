@@ -36,6 +36,8 @@ as the reference the fast path is tested against.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..errors import SegmentationError, SurfaceError
@@ -456,10 +458,11 @@ class SwitchSurface(RunningSurface):
         return read(path_or_set, curve=curve, side=side, longitudinal=longitudinal, **options)
 
     # ------------------------------------------------------------- kernels
-    def _kernel(self, seg, t, S, nt, nS):
-        """Local derivatives between the sections, shape (Q, nt + 1, nS + 1, 2)."""
+    def _kernel(self, seg, t, S, nt, nS, lateral=False):
+        """Local derivatives between the sections, shape (Q, nt + 1, nS + 1, 2); ``lateral``: z may
+        be left NaN (a tensor patch does)."""
         if self._patch is not None:
-            return self._patch.evaluate(seg, t, S, nt, nS)
+            return self._patch.evaluate(seg, t, S, nt, nS, lateral=lateral)
         if self._linear:
             return ev.cardinal_local(self._stack, self._cardinal, seg, t, S, nt, nS)
         return ev.hermite_local(self.longitudinal, self._stack, self.S_sections, seg, t, S, nt, nS)
@@ -470,8 +473,8 @@ class SwitchSurface(RunningSurface):
 
     def _lateral(self, seg, t, S, nt):
         """y and its t-derivatives (Q, nt + 1): in a blend zone into an end profile without its heights."""
-        return self._with_end_blends(self._kernel, seg, t, S, nt, 0, (self.incoming, self.outgoing),
-                                     lateral=True)[:, :, 0, 0]
+        kernel = functools.partial(self._kernel, lateral=True)
+        return self._with_end_blends(kernel, seg, t, S, nt, 0, (self.incoming, self.outgoing), lateral=True)[:, :, 0, 0]
 
     # ------------------------------------------------------- locate, height
     def _locate(self, S, y):
