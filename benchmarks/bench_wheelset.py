@@ -19,6 +19,29 @@ Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
    not depend on the machine's speed.
 3. ``height(S, y, gradient=True)`` per point on the thesis-mode demo switch
    against the same baseline (the issue's 3.3×).
+
+Measured (Linux x86_64, Intel Xeon, 2 CPUs shared with other work, Python
+3.11.7, numpy 2.4.6, scipy 1.17.1; two runs each, alternating, in one
+sitting; ``docs/development/speed.md`` says what changed):
+
+==============================================  ==============  ==============
+                                                before          after
+==============================================  ==============  ==============
+positions per second (goal >= 300)             284–291         407–417
+NdBSpline point evaluations per position        4114–4186       2923–2982
+first-touch evaluations per position, max       3.85, 6         3.60, 5
+share of the time in ``height``                 58–59 %         48–49 %
+thesis ``height``, large batch, × NdBSpline     0.48–0.49       0.45
+==============================================  ==============  ==============
+
+Both wheels are thesis-mode ``SwitchSurface`` s (the left a two-section
+plain rail). What is left is mostly the single-wheel search's own
+arithmetic (``contact/search.py``, ``locus.py``, ``placement.py``: about
+half the time under cProfile) and the right rail's blend zones into the
+incoming and outgoing profiles (S < 3 m and S > 26 m; a fifth of the
+table's positions, over a quarter of its time), whose ``height`` still costs about 1 ms per
+call of a few hundred points and 3 µs per point in a large batch, against
+0.2 ms and 0.4 µs between the sections.
 """
 
 from __future__ import annotations
