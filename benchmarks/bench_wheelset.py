@@ -22,7 +22,8 @@ Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
 
 Measured (Linux x86_64, Intel Xeon, 2 CPUs shared with other work, Python
 3.11.7, numpy 2.4.6, scipy 1.17.1; two runs each, alternating, in one
-sitting; ``docs/development/speed.md`` says what changed):
+sitting; ``docs/development/speed.md`` says what changed). Against the
+single-wheel search as it was before its rewrite:
 
 ==============================================  ==============  ==============
                                                 before          after
@@ -34,14 +35,20 @@ share of the time in ``height``                 58–59 %         48–49 %
 thesis ``height``, large batch, × NdBSpline     0.48–0.49       0.45
 ==============================================  ==============  ==============
 
-Both wheels are thesis-mode ``SwitchSurface`` s (the left a two-section
-plain rail). What is left is mostly the single-wheel search's own
-arithmetic (``contact/search.py``, ``locus.py``, ``placement.py``: about
-half the time under cProfile) and the right rail's blend zones into the
+With the rewritten single-wheel search (which asks ``height`` for about
+10,000 points per position instead of 1,100): 82–88 positions per second
+before, 107–111 after (13,900–14,600 and 11,000–11,300 NdBSpline point
+evaluations per position); the same 3.85 → 3.60 evaluations per position.
+
+Both rails are thesis-mode ``SwitchSurface`` s (the left a two-section
+plain rail). What is left is mostly the single-wheel search
+(``contact/search.py``, ``locus.py``, ``placement.py``): its own arithmetic
+is about half the time, and the number of points it asks ``height`` for
+sets the other half. Of that half the right rail's blend zones into the
 incoming and outgoing profiles (S < 3 m and S > 26 m; a fifth of the
-table's positions, over a quarter of its time), whose ``height`` still costs about 1 ms per
-call of a few hundred points and 3 µs per point in a large batch, against
-0.2 ms and 0.4 µs between the sections.
+table's positions) take about half: their ``height`` still costs
+about 1 ms per call of a few hundred points and 2.5–3 µs per point in a
+large batch, against 0.2 ms and 0.3–0.4 µs between the sections.
 """
 
 from __future__ import annotations
