@@ -873,12 +873,14 @@ class RunningSurface(abc.ABC):
         return self._local(seg, t, S, nt, 0)[:, :, 0, 0]
 
     def _segment_ends_at(self, S):
-        """y (m) at t = 0 and t = 1 of every segment at flat S: (Q, m, 2); NaN where absent."""
+        """y (m) at t = 0 and t = 1 of every segment at flat S: (Q, m, 2); NaN where absent.
+        Evaluated once per distinct S (a contact search asks for many y at one S)."""
         m = self.n_segments
-        seg = np.repeat(np.arange(m), 2 * S.size)
-        t = np.tile(np.repeat([0.0, 1.0], S.size), m)
-        y = self._lateral(seg, t, np.tile(S, 2 * m), 0)[:, 0]
-        return np.moveaxis(y.reshape(m, 2, S.size), -1, 0)
+        Su, back = np.unique(S, return_inverse=True)
+        seg = np.repeat(np.arange(m), 2 * Su.size)
+        t = np.tile(np.repeat([0.0, 1.0], Su.size), m)
+        y = self._lateral(seg, t, np.tile(Su, 2 * m), 0)[:, 0]
+        return np.moveaxis(y.reshape(m, 2, Su.size), -1, 0)[back.ravel()]
 
     def segment_boundaries(self, S):
         """Lateral position y of every segment boundary curve at S (the segment ends).
@@ -943,7 +945,7 @@ class RunningSurface(abc.ABC):
             The jet at the candidates (None without ``nd``).
         """
         ends = self._segment_ends_at(S)                       # (Q, m, 2)
-        lo, hi = ends.min(axis=-1), ends.max(axis=-1)
+        lo, hi = np.minimum(ends[..., 0], ends[..., 1]), np.maximum(ends[..., 0], ends[..., 1])
         q, seg = np.nonzero((y[:, None] >= lo) & (y[:, None] <= hi))   # candidate pairs, by query
         y0, y1 = ends[q, seg, 0], ends[q, seg, 1]
         t = np.clip(np.where(y1 != y0, (y[q] - y0) / np.where(y1 != y0, y1 - y0, 1.0), 0.0), 0.0, 1.0)
