@@ -28,17 +28,19 @@ single-wheel search as it was before its rewrite:
 ==============================================  ==============  ==============
                                                 before          after
 ==============================================  ==============  ==============
-positions per second (goal >= 300)             284–291         407–417
-NdBSpline point evaluations per position        4114–4186       2923–2982
+positions per second (goal >= 300)              278–294         401–416
+NdBSpline point evaluations per position        4119–4348       2901–2983
 first-touch evaluations per position, max       3.85, 6         3.60, 5
-share of the time in ``height``                 58–59 %         48–49 %
-thesis ``height``, large batch, × NdBSpline     0.48–0.49       0.45
+share of the time in ``height``                 58–59 %         47 %
+thesis ``height``, large batch, × NdBSpline     0.50–0.51       0.46–0.48
 ==============================================  ==============  ==============
 
 With the rewritten single-wheel search (which asks ``height`` for about
-10,000 points per position instead of 1,100): 82–88 positions per second
-before, 107–111 after (13,900–14,600 and 11,000–11,300 NdBSpline point
-evaluations per position); the same 3.85 → 3.60 evaluations per position.
+10,000 points per position instead of 1,100; measured on that tree with
+this one's surfaces and wheelset solve laid over it): 82–86 positions per
+second before, 107–126 after (14,100–14,700 and 9,700–11,000 NdBSpline
+point evaluations per position); the same 3.85 → 3.60 evaluations per
+position.
 
 Both rails are thesis-mode ``SwitchSurface`` s (the left a two-section
 plain rail). What is left is mostly the single-wheel search
@@ -47,7 +49,7 @@ is about half the time, and the number of points it asks ``height`` for
 sets the other half. Of that half the right rail's blend zones into the
 incoming and outgoing profiles (S < 3 m and S > 26 m; a fifth of the
 table's positions) take about half: their ``height`` still costs
-about 1 ms per call of a few hundred points and 2.5–3 µs per point in a
+about 1 ms per call of a few hundred points and 1.5–3 µs per point in a
 large batch, against 0.2 ms and 0.3–0.4 µs between the sections.
 """
 
