@@ -727,8 +727,9 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     evaluations (:func:`hermite_root`: the slope grows along the roll where
     a contact climbs a flange, and Newton's steps converge slowly there),
     or bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
-    bracket is as narrow as rounding allows; its touches are those of that
-    last evaluation.
+    bracket is as narrow as rounding allows. The steps ask each wheel for its
+    deepest contact alone (``near`` = 0, the search's cheapest); one last
+    evaluation at the solved rolls lists every contact within ``near``.
 
     Parameters
     ----------
@@ -756,21 +757,16 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
     neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
     prev = np.full((3, n), np.nan)           # the previous evaluation's roll, f and f′
-    left, right = [None] * n, [None] * n
-    dz = np.full(n, np.nan)
     its = np.zeros(n, dtype=int)
     active = np.arange(n)
     for _ in range(MAX_ITERATIONS):
         if active.size == 0:
             break
         th = theta[active]
-        L, R = _evaluate(rails, ws, frames, active, y, th, yaw, near)
+        L, R = _evaluate(rails, ws, frames, active, y, th, yaw, 0.0)      # the deepest contact alone
         f = L.dz - R.dz
         fp = L.slope - R.slope
         its[active] += 1
-        for j, i in enumerate(active.tolist()):
-            left[i], right[i] = L.touches[j], R.touches[j]
-        dz[active] = 0.5 * (L.dz + R.dz)
         now = np.array([th, f, fp])
         cubic = hermite_root(now, prev[:, active])
         prev[:, active] = now
@@ -796,7 +792,11 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         raise ContactError(f"the wheelset's roll was not found in {MAX_ITERATIONS} steps at S = {S[i]:.6g} m, "
                            f"y = {y[i]:.6g} m (last roll {theta[i]:.6g} rad)", S=float(S[i]),
                            fix="check that both wheels stand on their rails there")
-    return WheelsetSolution(dz, theta, left, right, its)
+    # every contact within ``near``, at the solved poses: the same deepest contact (the search with
+    # near = 0 only skips refining the others), so the same dz
+    everyone = np.arange(n)
+    L, R = _evaluate(rails, ws, frames, everyone, y, theta, yaw, near)
+    return WheelsetSolution(0.5 * (L.dz + R.dz), theta, L.touches, R.touches, its)
 
 
 def hermite_root(a, b, steps=8):
