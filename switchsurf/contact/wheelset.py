@@ -78,7 +78,7 @@ from .search import contact_scan
 from .wheel import WheelProfile
 
 __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSolution", "wheelset_contact",
-           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS"]
+           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP"]
 
 #: Largest |sin| of the bank angle between a rail curve's frame and the centre line's that
 #: :meth:`RailPair.from_track` accepts (the lift is along the rail frame's z; see the module docstring).
@@ -372,7 +372,7 @@ class RailPair:
         Parameters
         ----------
         S : array_like, shape (n,)
-            Centre-line positions (m), within :attr:`S_range`.
+            Centre-line positions (m), within ``S_range``.
 
         Returns
         -------
