@@ -78,7 +78,8 @@ from .search import contact_scan
 from .wheel import WheelProfile
 
 __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSolution", "wheelset_contact",
-           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP"]
+           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
+           "hermite_root"]
 
 #: Largest |sin| of the bank angle between a rail curve's frame and the centre line's that
 #: :meth:`RailPair.from_track` accepts (the lift is along the rail frame's z; see the module docstring).
