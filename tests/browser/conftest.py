@@ -254,8 +254,9 @@ class LabServer:
     log: Path
 
     def tree_url(self, notebook: str) -> str:
-        """The URL that opens ``notebook`` (a name in ``root``) in JupyterLab, token included."""
-        return f"{self.url}/lab/tree/{notebook}?token={self.token}"
+        """The URL that opens ``notebook`` (a name in ``root``) in JupyterLab, token included, in a reset
+        workspace: only that notebook open, whatever an earlier test of the session left open."""
+        return f"{self.url}/lab/tree/{notebook}?reset&token={self.token}"
 
     def api(self, path: str):
         """GET ``/api/<path>`` as JSON."""
@@ -271,6 +272,9 @@ class LabServer:
 LAB_SETTINGS = {
     "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {"fetchNews": "false"},
     "@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False},
+    # every cell rendered, editors included: the tests find cells by their text, and a windowed
+    # notebook leaves the cells far below the view (a chapter's exercises) without their editors
+    "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {"windowingMode": "none"},
 }
 
 

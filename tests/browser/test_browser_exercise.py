@@ -13,13 +13,9 @@ test with a screenshot and the tail of the JupyterLab log.
 """
 
 import re
-import time
-import urllib.request
-
-import pytest
 
 from conftest import NOTEBOOK_LOAD_TIMEOUT, UPDATE_TIMEOUT
-from test_browser_lab import KERNEL_READY_TIMEOUT, open_in_lab
+from test_browser_lab import open_in_lab, own_session  # noqa: F401  (own_session: a fixture)
 
 NOTEBOOK = "08-real-crossing.ipynb"
 KEY = "8.2"
@@ -64,21 +60,6 @@ def answer_and_check(page, stub, check, source, shots, name):
     check.scroll_into_view_if_needed()
     check.screenshot(path=str(shots / f"{name}.png"))
     return output.first
-
-
-@pytest.fixture
-def own_session(lab_server):
-    """Shut down, after the test, the sessions and kernels it opened: the next JupyterLab test waits
-    for the one kernel of its own notebook."""
-    yield
-    for session in lab_server.api("sessions"):
-        req = urllib.request.Request(f"{lab_server.url}/api/sessions/{session['id']}?token={lab_server.token}",
-                                     method="DELETE")
-        urllib.request.urlopen(req, timeout=10).close()
-    deadline = time.monotonic() + KERNEL_READY_TIMEOUT
-    while lab_server.api("kernels") or lab_server.api("sessions"):
-        assert time.monotonic() < deadline, "the kernels of the exercise test did not shut down"
-        time.sleep(0.2)
 
 
 def test_lab_exercise_8_2_says_not_yet_then_right(page, lab_server, own_session, request):

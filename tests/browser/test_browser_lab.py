@@ -14,6 +14,7 @@ reloaded or retried.
 
 import re
 import time
+import urllib.request
 
 import numpy as np
 import pytest
@@ -95,7 +96,23 @@ def open_in_lab(page, lab_server, notebook, request):
     return shots, failed
 
 
-def test_lab_runs_notebook_05_and_its_point_follows_the_t_slider(page, lab_server, demo_surface, request):
+@pytest.fixture
+def own_session(lab_server):
+    """Shut down, after the test, the sessions and kernels it opened: every JupyterLab test waits for
+    the one kernel of its own notebook, whichever ran before it."""
+    yield
+    for session in lab_server.api("sessions"):
+        req = urllib.request.Request(f"{lab_server.url}/api/sessions/{session['id']}?token={lab_server.token}",
+                                     method="DELETE")
+        urllib.request.urlopen(req, timeout=10).close()
+    deadline = time.monotonic() + KERNEL_READY_TIMEOUT
+    while lab_server.api("kernels") or lab_server.api("sessions"):
+        assert time.monotonic() < deadline, "the kernels of the test did not shut down"
+        time.sleep(0.2)
+
+
+def test_lab_runs_notebook_05_and_its_point_follows_the_t_slider(page, lab_server, own_session, demo_surface,
+                                                                  request):
     from playwright.sync_api import Error, expect
 
     shots, failed = open_in_lab(page, lab_server, NOTEBOOK, request)
