@@ -33,7 +33,8 @@ from .placement import ProfilePoints, take_pairs
 
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
            "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI",
-           "NEARBY_STARTS"]
+           "NEARBY_STARTS", "find_edge", "EDGE_TOL_S", "EDGE_SPLIT", "newton_minimum", "NewtonMinimum",
+           "NEWTON_STEPS", "NEWTON_DS", "NEWTON_DPHI", "NEWTON_MAX_DS"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -56,6 +57,18 @@ EDGE_DS = 1e-6
 EDGE_TOL_PHI = 1e-9
 #: Angles (rad) tried either side of a start with no rail, in turn, by a solve with ``edge``.
 NEARBY_STARTS = (1e-5, 1e-4, 1e-3, 1e-2)
+#: Newton's steps in (s, φ) at most (:func:`newton_minimum`).
+NEWTON_STEPS = 8
+#: Forward differences of the exact gradient for Newton's Hessian: in s (m) and in φ (rad).
+NEWTON_DS = 1e-6
+NEWTON_DPHI = 1e-6
+#: Newton's largest step in s (m).
+NEWTON_MAX_DS = 3e-3
+#: Parts into which each step of :func:`find_edge` splits its interval.
+EDGE_SPLIT = 16
+#: Width (m) in s to which :func:`find_edge` narrows the end of a run of rail: g, falling towards it with a
+#: slope of order 1, is then known there to 0.1 nm.
+EDGE_TOL_S = 1e-10
 
 class Locus(NamedTuple):
     """The locus solved at pairs (:mod:`~switchsurf.contact.placement`), each of shape (k,).
@@ -146,22 +159,25 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=Fa
 
 
 def _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart):
-    """solve_locus with ``edge``: the pairs and the points ``EDGE_DS`` either side solved together (one
-    iteration, not one after the other), the central difference of g taken where the pair's solve stopped at
-    the rail's edge (|∂G/∂φ| > ``EDGE_F``)."""
-    m = p.size
+    """solve_locus with ``edge``: where the pair's solve stopped at the rail's edge (|∂G/∂φ| > ``EDGE_F``),
+    the points ``EDGE_DS`` either side solved from the same start and the central difference of g taken."""
+    r = solve_locus(pl, p, g, phi0, tol, maxit, multistart=multistart, nearby=True)
+    e = np.flatnonzero(r.valid & (np.abs(r.F) > EDGE_F))
+    if e.size == 0:
+        return r
+    m = e.size
     L = pl.wheel.length
-    sp = np.concatenate([g.s, np.clip(g.s - EDGE_DS, 0.0, L), np.clip(g.s + EDGE_DS, 0.0, L)])
-    pp = np.tile(p, 3)
-    g3 = ProfilePoints(*(np.concatenate([v, w]) for v, w in zip(g, pl.points(pp[m:], sp[m:]))))
-    r3 = solve_locus(pl, pp, g3, np.tile(phi0, 3), tol, maxit, multistart=multistart, nearby=True)
-    r = r3.take(slice(0, m))
-    gm, gp = r3.G[m:2 * m], r3.G[2 * m:]
-    both = r3.valid[m:2 * m] & r3.valid[2 * m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[2 * m:] > sp[m:2 * m])
-    at_edge = r.valid & (np.abs(r.F) > EDGE_F) & both
+    sp = np.concatenate([np.clip(g.s[e] - EDGE_DS, 0.0, L), np.clip(g.s[e] + EDGE_DS, 0.0, L)])
+    pp = np.tile(p[e], 2)
+    r2 = solve_locus(pl, pp, pl.points(pp, sp), np.tile(phi0[e], 2), tol, maxit, multistart=multistart,
+                     nearby=True)
+    gm, gp = r2.G[:m], r2.G[m:]
+    both = r2.valid[:m] & r2.valid[m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[m:] > sp[:m])
     with np.errstate(divide="ignore", invalid="ignore"):
-        fd = (gp - gm) / (sp[2 * m:] - sp[m:2 * m])
-    return r._replace(Gs=np.where(at_edge, fd, r.Gs))
+        fd = (gp - gm) / (sp[m:] - sp[:m])
+    Gs = r.Gs.copy()
+    Gs[e] = np.where(both, fd, Gs[e])
+    return r._replace(Gs=Gs)
 
 
 def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
@@ -397,3 +413,156 @@ def refine_brackets(pl, brackets, tol_s=TOL_S, tol_phi=TOL_PHI):
         done = ~fin | (b[k] - a[k] < tol_s) | (g_out[k] - lower < REFINE_TOL_G)
         active = k[~done]
     return Refined(s_out, phi_out, fresh)
+
+
+def find_edge(pl, p, s_in, s_out, phi_in, tol_s=EDGE_TOL_S, tol_phi=1e-7, multistart=True, maxit=LOCUS_STEPS):
+    """The end of a run of rail along the profile, between s_in (rail found) and s_out (none).
+
+    Where g falls towards the rail's end (the profile reaches past it), the
+    end is a minimum of g along its run: a wheel profile point whose circle
+    just still meets the rail. Each step solves ``EDGE_SPLIT`` − 1 points
+    evenly inside the interval at once and keeps the part between the last
+    point with rail and the first without, counted from s_in (a bisection
+    ``EDGE_SPLIT`` times as fast per step).
+
+    Parameters
+    ----------
+    pl : Placement
+    p : ndarray of int, shape (k,)
+        Position of each pair.
+    s_in, s_out : ndarray, shape (k,)
+        Arc lengths (m) where the circle meets the rail, and where it does not.
+    phi_in : ndarray, shape (k,)
+        φ* at s_in (rad), where the solves start.
+    tol_s : float
+        Width (m) of the interval at which the search stops.
+    tol_phi : float
+        The locus solves' tolerance (rad): only whether a circle meets the rail is asked.
+    multistart : bool
+        As for :func:`solve_locus`: a circle with no rail at its start is tried ahead and behind.
+    maxit : int
+        The solves' steps at most (whether the circle meets the rail is known before the first; the
+        steps give the next start).
+
+    Returns
+    -------
+    s, phi : ndarray, shape (k,)
+        The last arc length found on the rail (within ``tol_s`` of its end) and φ* there.
+    """
+    s_in, s_out, phi_in = (np.array(v, dtype=float) for v in (s_in, s_out, phi_in))
+    w = np.arange(1, EDGE_SPLIT) / EDGE_SPLIT
+    active = np.flatnonzero(np.abs(s_out - s_in) > tol_s)
+    while active.size:
+        a, b = s_in[active], s_out[active]
+        m = active.size
+        sm = (a[:, None] + w[None, :] * (b - a)[:, None]).ravel()
+        pp = np.repeat(p[active], w.size)
+        r = solve_locus(pl, pp, pl.points(pp, sm), np.repeat(phi_in[active], w.size), tol_phi, maxit=maxit,
+                        multistart=multistart)
+        valid = r.valid.reshape(m, w.size)
+        # the first point without rail from s_in's side; the one before it (or s_in) has rail
+        first_out = np.where(valid.all(axis=1), w.size, np.argmin(valid, axis=1))
+        rows = np.arange(m)
+        sm, ph = sm.reshape(m, w.size), r.phi.reshape(m, w.size)
+        has_in = first_out > 0
+        j_in = np.maximum(first_out - 1, 0)
+        new_in = np.where(has_in, sm[rows, j_in], a)
+        new_phi = np.where(has_in, ph[rows, j_in], phi_in[active])
+        new_out = np.where(first_out < w.size, sm[rows, np.minimum(first_out, w.size - 1)], b)
+        moved = (new_in != a) | (new_out != b)
+        s_in[active], phi_in[active], s_out[active] = new_in, new_phi, new_out
+        active = active[moved & (np.abs(new_out - new_in) > tol_s)]
+    return s_in, phi_in
+
+
+class NewtonMinimum(NamedTuple):
+    """What :func:`newton_minimum` reached, each of shape (k,).
+
+    Parameters
+    ----------
+    s, phi : ndarray, shape (k,)
+        The minimum's arc length along the profile (m) and its angle (rad).
+    G : ndarray, shape (k,)
+        The gap there (m).
+    X : ndarray, shape (k, 3)
+        The wheel point there (m, track frame, not lifted).
+    valid : ndarray of bool, shape (k,)
+        Where Newton's steps converged; elsewhere the other fields mean nothing.
+    """
+
+    s: np.ndarray
+    phi: np.ndarray
+    G: np.ndarray
+    X: np.ndarray
+    valid: np.ndarray
+
+
+def newton_minimum(pl, p, s, phi, steps=NEWTON_STEPS):
+    """A minimum of G(s, φ) by Newton's method on its gradient (∂G/∂s, ∂G/∂φ) = 0, from (s, φ).
+
+    The gradient is exact (:meth:`~switchsurf.contact.placement.Placement.evaluate`);
+    the Hessian comes from forward differences of it (``NEWTON_DS``,
+    ``NEWTON_DPHI``), the three points of a step read in one evaluation. A
+    step is at most ``NEWTON_MAX_DS`` in s. A pair has converged when its
+    step is below ``TOL_S`` and ``TOL_PHI``; that step is taken and the gap
+    read there. It fails where a point has no rail, where the Hessian is not
+    positive definite (no valley's bottom near: a ridge, a saddle, or a
+    crease such as the rail's edge, where the gradient jumps), where a step
+    leaves the profile, or in ``steps`` steps.
+
+    Parameters
+    ----------
+    pl : Placement
+    p : ndarray of int, shape (k,)
+        Position of each pair.
+    s, phi : ndarray, shape (k,)
+        The starts: arc length (m) and angle (rad).
+    steps : int
+        Steps at most.
+
+    Returns
+    -------
+    NewtonMinimum
+    """
+    L = pl.wheel.length
+    k = p.size
+    s, phi = np.array(s, dtype=float), np.array(phi, dtype=float)
+    done = np.zeros(k, bool)
+    failed = np.zeros(k, bool)
+    for _ in range(steps):
+        j = np.flatnonzero(~done & ~failed)
+        if j.size == 0:
+            break
+        m = j.size
+        sj, pj = s[j], phi[j]
+        ds = np.where(sj + NEWTON_DS <= L, NEWTON_DS, -NEWTON_DS)
+        g0, g1 = pl.points(p[j], sj), pl.points(p[j], sj + ds)
+        g3 = ProfilePoints(*(np.concatenate([a, b, a]) for a, b in zip(g0, g1)))
+        v = pl.evaluate(np.tile(p[j], 3), g3, np.concatenate([pj, pj, pj + NEWTON_DPHI]))
+        ok = (np.isfinite(v.G) & np.isfinite(v.Gs) & np.isfinite(v.F)).reshape(3, m).all(axis=0)
+        gs, gf = v.Gs[:m], v.F[:m]
+        h_ss = (v.Gs[m:2 * m] - gs) / ds
+        h_pp = (v.F[2 * m:] - gf) / NEWTON_DPHI
+        h_sp = 0.5 * ((v.F[m:2 * m] - gf) / ds + (v.Gs[2 * m:] - gs) / NEWTON_DPHI)
+        det = h_ss * h_pp - h_sp * h_sp
+        ok &= (h_ss > 0) & (h_pp > 0) & (det > 0)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            d_s = -(h_pp * gs - h_sp * gf) / det
+            d_p = -(h_ss * gf - h_sp * gs) / det
+            scale = np.minimum(1.0, NEWTON_MAX_DS / np.abs(d_s))
+        ok &= np.isfinite(d_s) & np.isfinite(d_p)
+        s_new = sj + scale * d_s
+        ok &= (s_new >= 0.0) & (s_new <= L)
+        failed[j[~ok]] = True
+        s[j[ok]], phi[j[ok]] = s_new[ok], pj[ok] + scale[ok] * d_p[ok]
+        done[j[ok & (np.abs(d_s) < TOL_S) & (np.abs(d_p) < TOL_PHI)]] = True
+    valid = done & ~failed
+    G = np.full(k, np.nan)
+    X = np.full((k, 3), np.nan)
+    i = np.flatnonzero(valid)
+    if i.size:
+        v = pl.evaluate(p[i], pl.points(p[i], s[i]), phi[i])
+        good = np.isfinite(v.G)
+        G[i], X[i] = v.G, v.X
+        valid[i[~good]] = False
+    return NewtonMinimum(s, phi, G, X, valid)

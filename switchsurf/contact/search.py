@@ -71,7 +71,7 @@ Each step is a function of its own, passing small records
    ``TOL_S`` (1e-9 m) or the tangents at its ends show that g cannot fall
    more than 1e-12 m below the best point: a true stationary point of G in
    both s and φ (or the crease where g′ jumps). A bracket at a rail end is
-   narrowed to the end by bisection (``_find_edge``). The lowest grid
+   narrowed to the end by bisection (:func:`~switchsurf.contact.locus.find_edge`). The lowest grid
    point also competes, so a flat (degenerate) minimum without a sign change
    is not lost.
 4. ``_finalists`` solves every candidate's locus tightly;
@@ -118,13 +118,13 @@ import numpy as np
 
 from ..progress import as_progress
 from ..validate import count
-from .locus import EDGE_F, LOCUS_STEPS, TOL_PHI, TOL_S, Brackets, Locus, refine_brackets, solve_locus
+from .locus import EDGE_F, LOCUS_STEPS, TOL_PHI, TOL_S, Brackets, Locus, find_edge, refine_brackets, solve_locus
 from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, WheelTangents, check_query,
                         rail_height)
 from .results import Contact, ContactScan, FirstTouch
 
 __all__ = ["Contact", "FirstTouch", "ContactScan", "ContactError", "first_touch", "contact_scan",
-           "rail_height"]
+           "rail_height", "search_query", "valleys"]
 
 # ---------------------------------------------------------------- tuning (named, not passed)
 #: Spacing (m) of the coarse pass's profile points along the wheel's arc length.
@@ -145,8 +145,6 @@ LATERAL_MARGIN = 0.005
 EXTENT_SAMPLES = 17
 #: Trials of the shrinking of an interval that hides a minimum (``_hidden_minima``).
 HIDDEN_STEPS = 8
-#: Bisections narrowing a run of rail to its end (``_find_edge``).
-EDGE_STEPS = 12
 #: Two candidates closer than this along the profile (m) are one place.
 SAME_PLACE = 1e-6
 #: Rise of the gap (m) between two local minima below which they are one contact: the shallower one is a
@@ -168,7 +166,7 @@ class CoarseGap(NamedTuple):
     ``phi`` (φ*), shape (n, M), NaN where the point was not searched, its
     circle has no rail, or it is padding; ``valid``
     where both g and g′ are known; ``lowest`` (n,) the lowest g of each
-    position.
+    position; ``F`` (n, M) ∂G/∂φ where each solve stopped (``_at_edges``).
     """
 
     s: np.ndarray
@@ -177,6 +175,7 @@ class CoarseGap(NamedTuple):
     phi: np.ndarray
     valid: np.ndarray
     lowest: np.ndarray
+    F: np.ndarray
 
 
 class Candidates(NamedTuple):
@@ -223,6 +222,7 @@ def _lateral_extent(surface, S, window):
     part's ends (``segment_boundaries``) need not be its lateral extremes in
     parts mode, and a nose may begin ahead of the wheel centre.
     """
+    S, back = np.unique(S, return_inverse=True)             # a table's positions share their S
     lo, hi = surface.S_range
     m = surface.n_segments
     shifts = np.linspace(-1.0, 1.0, 5) * window
@@ -234,7 +234,7 @@ def _lateral_extent(surface, S, window):
         y = surface.local_point(seg[None, None, :], tt[None, None, :], Sq[:, :, None])[..., 0]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)      # all-NaN rows: no material there
-        return np.nanmin(y, axis=(1, 2)), np.nanmax(y, axis=(1, 2))
+        return np.nanmin(y, axis=(1, 2))[back], np.nanmax(y, axis=(1, 2))[back]
 
 
 def _over_the_rail(pl, s_grid, y_lo, y_hi):
@@ -247,8 +247,9 @@ def _over_the_rail(pl, s_grid, y_lo, y_hi):
     return inside & np.isfinite(y_lo)[:, None]
 
 
-def _coarse_pass(pl, query):
-    """Step 1 (module docstring): g and g′ on the coarse grid, at every position; a ``CoarseGap``.
+def _coarse_pass(pl, query, fine=True):
+    """Step 1 (module docstring): g and g′ on the coarse grid, at every position; a ``CoarseGap``
+    (without ``fine``, the coarse grid alone: no fine pass).
 
     Raises ContactError for a position where no profile point meets the rail.
     """
@@ -262,16 +263,20 @@ def _coarse_pass(pl, query):
     G = np.full((n, M), np.nan)
     D = np.full((n, M), np.nan)
     PH = np.full((n, M), np.nan)
+    FF = np.full((n, M), np.nan)
     v = r.valid
     G[P[v], I[v]] = r.G[v]
     D[P[v], I[v]] = r.Gs[v]
     PH[P[v], I[v]] = r.phi[v]
+    FF[P[v], I[v]] = r.F[v]
     valid = np.isfinite(G) & np.isfinite(D)
     if not np.all(valid.any(axis=1)):
         i = int(np.argmin(valid.any(axis=1)))
         raise _never_meets(pl.wheel, query, i, y_lo[i], y_hi[i])
     s_all = np.broadcast_to(s_grid, (n, M))
-    return _fine_pass(pl, CoarseGap(s_all, G, D, PH, valid, np.where(valid, G, np.inf).min(axis=1)), query.near)
+    lowest = np.where(valid, G, np.inf).min(axis=1)
+    coarse = CoarseGap(s_all, G, D, PH, valid, lowest, FF)
+    return _fine_pass(pl, coarse, query.near) if fine else coarse
 
 
 def _fine_pass(pl, coarse, near):
@@ -283,7 +288,7 @@ def _fine_pass(pl, coarse, near):
     measured or worn profile a dip of g can be narrower than the coarse spacing (a noisy, steep gauge
     face), and so can the run of rail at its end. The new points' loci start from their ends' angles.
     """
-    s, G, D, PH, valid, lowest = coarse
+    s, G, D, PH, valid, lowest, FF = coarse
     n, M = G.shape
     h = s[:, 1:] - s[:, :-1]
     g0, g1 = np.where(valid, G, np.inf)[:, :-1], np.where(valid, G, np.inf)[:, 1:]
@@ -311,14 +316,14 @@ def _fine_pass(pl, coarse, near):
     counts = np.bincount(Pm, minlength=n)
     col = np.arange(Pm.size) - np.repeat(np.cumsum(counts) - counts, counts)
     Mn = int(counts.max())
-    out = [np.full((n, Mn), np.nan) for _ in range(4)]
-    for dst, a, b in zip(out, (s, G, D, PH), (Sf, np.where(ok, r.G, np.nan), np.where(ok, r.Gs, np.nan),
-                                               np.where(ok, r.phi, np.nan))):
+    out = [np.full((n, Mn), np.nan) for _ in range(5)]
+    new = [Sf] + [np.where(ok, v, np.nan) for v in (r.G, r.Gs, r.phi, r.F)]
+    for dst, a, b in zip(out, (s, G, D, PH, FF), new):
         dst[Pm, col] = np.concatenate([a.ravel(), b])[order]
     valid_n = np.isfinite(out[1]) & np.isfinite(out[2])
     low = np.where(valid_n, out[1], np.inf).min(axis=1)
     _at_edges(pl, out, valid_n, low, near)
-    return CoarseGap(out[0], out[1], out[2], out[3], valid_n, low)
+    return CoarseGap(*out[:4], valid_n, low, out[4])
 
 
 def _lower_branch(pl, p, g, phi0, tol, maxit, edge=False):
@@ -327,35 +332,33 @@ def _lower_branch(pl, p, g, phi0, tol, maxit, edge=False):
     A circle over the end of a rail, or over a rail rising fast along x, can
     have two low points (one inside, one at the rail's edge); the start
     decides which a solve reaches, and starts interpolated between
-    neighbours can both miss the lower.
+    neighbours can both miss the lower. Where the two starts lie within
+    ``tol`` of each other they are one start, solved once.
     """
     k = p.size
     _, _, zero = pl.phi_bounds(p, g)
-    g2 = ProfilePoints(*(np.concatenate([v, v]) for v in g))
-    r = solve_locus(pl, np.concatenate([p, p]), g2, np.concatenate([phi0, zero]), tol, maxit=maxit,
+    two = np.flatnonzero(~(np.abs(phi0 - zero) <= tol))
+    g2 = ProfilePoints(*(np.concatenate([v, v[two]]) for v in g))
+    r = solve_locus(pl, np.concatenate([p, p[two]]), g2, np.concatenate([phi0, zero[two]]), tol, maxit=maxit,
                     multistart=True, edge=edge)
     G = np.where(r.valid & np.isfinite(r.G), r.G, np.inf)
-    second = G[k:] < G[:k]
-    return Locus(*(np.where(second[(...,) + (None,) * (v.ndim - 1)], v[k:], v[:k]) for v in r))
+    at = np.arange(k)
+    at[two] = np.where(G[k:] < G[two], k + np.arange(two.size), two)
+    return r.take(at)
 
 
 def _at_edges(pl, grid, valid, low, near):
     """Grid points within ``near`` whose loose solve stopped short of ∂G/∂φ = 0 (the rail's edge crosses the
     circle, or the solve is not done yet) solved tightly, with the slope of g along the edge there (in place:
-    ``grid`` = [s, G, D, φ] of shape (n, M))."""
-    s, G, D, PH = grid
-    P, J = np.nonzero(valid & (G <= low[:, None] + near + COARSE_MARGIN))
+    ``grid`` = [s, G, D, φ, F] of shape (n, M), F = ∂G/∂φ where each solve stopped)."""
+    s, G, D, PH, FF = grid
+    P, J = np.nonzero(valid & (G <= low[:, None] + near + COARSE_MARGIN) & (np.abs(FF) > EDGE_F))
     if P.size == 0:
         return
-    g = pl.points(P, s[P, J])
-    F = pl.evaluate(P, g, PH[P, J]).F
-    e = np.flatnonzero(np.abs(F) > EDGE_F)
-    if e.size == 0:
-        return
-    P, J = P[e], J[e]
-    r = solve_locus(pl, P, g.take(e), PH[P, J], TOL_PHI, multistart=False, edge=True)
+    r = solve_locus(pl, P, pl.points(P, s[P, J]), PH[P, J], TOL_PHI, multistart=False, edge=True)
     ok = r.valid & np.isfinite(r.G) & np.isfinite(r.Gs)
     G[P[ok], J[ok]], D[P[ok], J[ok]], PH[P[ok], J[ok]] = r.G[ok], r.Gs[ok], r.phi[ok]
+    FF[P[ok], J[ok]] = r.F[ok]
 
 
 def _never_meets(wheel, query, i, y_lo, y_hi):
@@ -446,7 +449,7 @@ def _run_ends(pl, coarse, near):
     phi_end = coarse.phi[q, j].copy()
     e = np.flatnonzero(~at_profile_end)
     if e.size:
-        s_end[e], phi_end[e] = _find_edge(pl, q[e], s_end[e], coarse.s[q[e], j[e] + kind[e]], phi_end[e])
+        s_end[e], phi_end[e] = find_edge(pl, q[e], s_end[e], coarse.s[q[e], j[e] + kind[e]], phi_end[e])
     return _group(q, s_end, phi_end)
 
 
@@ -519,18 +522,6 @@ def _hermite_minimum(a, b, ga, gb, da, db):
         w = np.where(np.abs(c2) > 1e-300, (-c1 + disc) / (2 * c2), -c0 / c1)
     w = np.clip(np.where(np.isfinite(w), w, 0.5), 0.1, 0.9)
     return a + w * h, w
-
-
-def _find_edge(pl, p, s_in, s_out, phi_in):
-    """Narrow the end of material between s_in (rail found) and s_out (none) by ``EDGE_STEPS`` bisections."""
-    for _ in range(EDGE_STEPS):
-        mid = 0.5 * (s_in + s_out)
-        r = solve_locus(pl, p, pl.points(p, mid), phi_in, COARSE_TOL_PHI)
-        ok = r.valid
-        s_in = np.where(ok, mid, s_in)
-        phi_in = np.where(ok, r.phi, phi_in)
-        s_out = np.where(ok, s_out, mid)
-    return s_in, phi_in
 
 
 # ====================================================================== step 4: the contacts
@@ -641,12 +632,84 @@ def _touches(pl, query, coarse, cands, final):
     return touches
 
 
-def _search(surface, wheel, query):
-    """First touch at every position of a :class:`~switchsurf.contact.placement.Query`: a list of FirstTouch."""
+def _search(surface, wheel, query, fine=True):
+    """First touch at every position of a :class:`~switchsurf.contact.placement.Query`: a list of FirstTouch.
+
+    ``fine=False`` leaves out the fine pass: a quick look for the deepest valleys (seeds for
+    :mod:`~switchsurf.contact.tracking`), which may miss a dip narrower than the coarse grid.
+    """
     pl = Placement(surface, wheel, query)
-    coarse = _coarse_pass(pl, query)
+    coarse = _coarse_pass(pl, query, fine)
     cands = _candidates(pl, coarse, query.near)
     return _touches(pl, query, coarse, cands, _finalists(pl, cands))
+
+
+def search_query(surface, wheel, query):
+    """The first touch at every position of a checked query: :func:`contact_scan` without its checks.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+        The rail.
+    wheel : WheelProfile
+        The wheel.
+    query : Query
+        The positions (:func:`~switchsurf.contact.placement.check_query`); they
+        are searched together.
+
+    Returns
+    -------
+    list of FirstTouch
+        One per position, as :func:`first_touch` gives it.
+
+    Raises
+    ------
+    ContactError
+        A position where no profile point meets the rail.
+    """
+    return _search(surface, wheel, query)
+
+
+def valleys(surface, wheel, query, margin=COARSE_MARGIN):
+    """The coarse pass's valleys: seeds for :mod:`~switchsurf.contact.tracking`, not an answer.
+
+    The grid points of step 1 (without the fine pass) that lie no higher
+    than their neighbours (a point whose circle has no rail counts as
+    infinitely high) and within ``margin`` of the lowest.
+
+    Parameters
+    ----------
+    surface : RunningSurface
+        The rail.
+    wheel : WheelProfile
+        The wheel.
+    query : Query
+        The positions (:func:`~switchsurf.contact.placement.check_query`).
+    margin : float
+        Height (m) above the lowest grid point within which valleys are kept.
+
+    Returns
+    -------
+    p, s, x : ndarray, shape (m,)
+        Position, arc length along the wheel profile (m) and place ahead of
+        the wheel centre (m) of each valley's lowest grid point, ordered by position.
+
+    Raises
+    ------
+    ContactError
+        A position where no profile point meets the rail.
+    """
+    pl = Placement(surface, wheel, query)
+    c = _coarse_pass(pl, query, fine=False)
+    G = np.where(c.valid, c.G, np.inf)
+    pad = np.full((G.shape[0], 1), np.inf)
+    left, right = np.concatenate([pad, G[:, :-1]], axis=1), np.concatenate([G[:, 1:], pad], axis=1)
+    P, J = np.nonzero(np.isfinite(G) & (G <= left) & (G <= right) & (G <= c.lowest[:, None] + margin))
+    s, phi = c.s[P, J], c.phi[P, J]
+    g = pl.points(P, s)
+    R = pl.R[P]
+    x = R[:, 0, 0] * g.rho * np.sin(phi) + R[:, 0, 1] * g.eta - R[:, 0, 2] * g.rho * np.cos(phi)
+    return P, s, x
 
 
 # ====================================================================== public
