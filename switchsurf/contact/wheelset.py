@@ -72,13 +72,15 @@ from ..rotation import Rx, Rz
 from ..surfaces.base import check_surface
 from ..track import Track
 from ..validate import angle, length, positive, real, real_scalar
-from .placement import ContactError
+from .placement import ContactError, Placement, check_query
 from .results import FirstTouch
-from .search import contact_scan
+from .search import search_query, valleys
+from .tracking import follow
 from .wheel import WheelProfile
 
 __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSolution", "wheelset_contact",
-           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
+           "solve_wheelsets", "follow_side", "Seeds", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
+           "TRACK_TOL", "MAX_ROUNDS", "SAME_SEED",
            "hermite_root"]
 
 #: Largest |sin| of the bank angle between a rail curve's frame and the centre line's that
@@ -90,6 +92,14 @@ LIFT_TOL = 1e-10
 MAX_ITERATIONS = 60
 #: Largest roll step (rad) before the root is bracketed.
 MAX_STEP = 0.02
+#: A check's full search agrees with the followed minima when each wheel's lift is theirs to this (m).
+TRACK_TOL = 1e-10
+#: Rounds of followed roll steps, each checked by a full search, before every step searches in full.
+MAX_ROUNDS = 3
+#: Two seeds of one position closer than this along the profile (m) are one.
+SAME_SEED = 1e-6
+#: Positions searched together by a wheel's full search (as :func:`~switchsurf.contact_scan`'s chunk).
+SEARCH_CHUNK = 256
 #: Points per segment (part) sampled for a rail's lateral extent in the range check.
 EXTENT_SAMPLES = 33
 
@@ -561,16 +571,17 @@ def lateral_extent(surface, S):
     lo, hi : ndarray, shape (n,)
         The lateral extent of the rail's profile at each S.
     """
+    S, back = np.unique(np.asarray(S, dtype=float), return_inverse=True)     # a table's positions share their S
     seg = np.repeat(np.arange(surface.n_segments), EXTENT_SAMPLES)
     t = np.tile(np.linspace(0.0, 1.0, EXTENT_SAMPLES), surface.n_segments)
     with np.errstate(invalid="ignore"):
-        y = surface.local_point(seg[None, :], t[None, :], np.asarray(S, dtype=float)[:, None])[..., 0]
+        y = surface.local_point(seg[None, :], t[None, :], S[:, None])[..., 0]
     lo = np.full(y.shape[0], np.nan)
     hi = np.full(y.shape[0], np.nan)
     ok = np.isfinite(y).any(axis=1)
     lo[ok] = np.nanmin(y[ok], axis=1)
     hi[ok] = np.nanmax(y[ok], axis=1)
-    return lo, hi
+    return lo[back], hi[back]
 
 
 # ====================================================================== the solve
@@ -674,14 +685,18 @@ def touch_side(surface, wheel, q, near):
     -------
     SideTouch
     """
-    scan = contact_scan(surface, wheel, q.S, q.shift, roll=q.roll, yaw=q.yaw, pivot_y=q.pivot, near=near)
+    query = check_query(surface, wheel, q.S, q.shift, q.roll, q.yaw, q.pivot, near)
+    touches = []
+    for c0 in range(0, query.size, SEARCH_CHUNK):
+        touches += search_query(surface, wheel, query.part(slice(c0, c0 + SEARCH_CHUNK)))
     n = q.S.size
-    X = np.stack([scan.x, scan.y, scan.z], axis=-1)
-    C = np.stack([q.S, q.shift + q.pivot, wheel.nominal_radius + scan.dz], axis=-1)
-    normal = np.array([t.contacts[0].normal for t in scan.touches]).reshape(n, 3)
+    dz = np.array([t.dz for t in touches])
+    X = np.array([(t.contacts[0].x, t.contacts[0].y, t.contacts[0].z) for t in touches]).reshape(n, 3)
+    C = np.stack([q.S, q.shift + q.pivot, wheel.nominal_radius + dz], axis=-1)
+    normal = np.array([t.contacts[0].normal for t in touches]).reshape(n, 3)
     nh = normal / normal[:, 2:3]
     slope = -np.einsum("ni,ni->n", nh, np.cross(q.axis, X - C))
-    return SideTouch(scan.dz + q.lift, slope, scan.touches)
+    return SideTouch(dz + q.lift, slope, touches)
 
 
 class WheelsetSolution(NamedTuple):
@@ -694,7 +709,11 @@ class WheelsetSolution(NamedTuple):
     left, right : list of FirstTouch
         Each wheel's first touch at the solved pose, in its rail's frame.
     iterations : ndarray of int, shape (n,)
-        Evaluations of both wheels' first touch each position took.
+        Roll steps each position took: evaluations of both wheels' lift,
+        followed or searched.
+    searches : ndarray of int, shape (n,)
+        Full searches of a wheel each position took, both wheels' counted
+        (the checks among them).
     """
 
     dz: np.ndarray
@@ -702,21 +721,166 @@ class WheelsetSolution(NamedTuple):
     left: list
     right: list
     iterations: np.ndarray
+    searches: np.ndarray
+
+
+class Seeds(NamedTuple):
+    """Minima to follow (:mod:`~switchsurf.contact.tracking`), flat, each of shape (m,).
+
+    Parameters
+    ----------
+    p : ndarray of int, shape (m,)
+        The position each belongs to.
+    s : ndarray, shape (m,)
+        Arc length along the wheel profile (m).
+    x : ndarray, shape (m,)
+        Place ahead of the wheel centre (m).
+    """
+
+    p: np.ndarray
+    s: np.ndarray
+    x: np.ndarray
+
+    @classmethod
+    def none(cls):
+        """No seeds."""
+        return cls(np.zeros(0, dtype=int), np.zeros(0), np.zeros(0))
+
+    @classmethod
+    def of_touches(cls, k, touches):
+        """Every contact of the first touches at positions k, as seeds."""
+        rows = [(int(i), c.s_wheel, c.x_wheel) for i, t in zip(k, touches) for c in t.contacts]
+        if not rows:
+            return cls.none()
+        p, s, x = zip(*rows)
+        return cls(np.array(p, dtype=int), np.array(s, dtype=float), np.array(x, dtype=float))
+
+    def replace(self, k, new):
+        """These seeds with those of the positions k replaced by ``new``; ordered by position, each place once."""
+        keep = ~np.isin(self.p, k)
+        p = np.concatenate([self.p[keep], new.p])
+        s = np.concatenate([self.s[keep], new.s])
+        x = np.concatenate([self.x[keep], new.x])
+        order = np.lexsort((s, p))
+        p, s, x = p[order], s[order], x[order]
+        first = np.ones(p.size, bool)
+        first[1:] = (p[1:] != p[:-1]) | (s[1:] - s[:-1] >= SAME_SEED)
+        return Seeds(p[first], s[first], x[first])
+
+    def add(self, other):
+        """These seeds and ``other``'s, each place once."""
+        return self.replace(np.zeros(0, dtype=int), other)
+
+
+def _sub_frames(fr, k):
+    return RailFrames(fr.S[k], fr.offset[k], None if fr.M is None else fr.M[k])
+
+
+def _side_queries(rails, ws, frames, k, y, theta, yaw):
+    """Both sides' SideQuery at positions k (index array) and rolls θ (one per position of k)."""
+    out = []
+    for side, fr in zip(SIDES, frames):
+        q = side_query(_sub_frames(fr, k), ws, side, y[k], theta, yaw[k])
+        # a rail frame pitched against the centre line's puts the wheel centre a few mm along the rail:
+        # at the very ends of the rail, keep it on the surface
+        out.append(q._replace(S=np.clip(q.S, *getattr(rails, side).S_range)))
+    return out
 
 
 def _evaluate(rails, ws, frames, k, y, theta, yaw, near):
-    """Both wheels' SideTouch at the positions k (index array) and rolls θ[k]."""
-    out = []
-    for side in SIDES:
-        fr = frames[0] if side == "left" else frames[1]
-        sub = RailFrames(fr.S[k], fr.offset[k], None if fr.M is None else fr.M[k])
-        q = side_query(sub, ws, side, y[k], theta, yaw[k])
-        surface = getattr(rails, side)
-        # a rail frame pitched against the centre line's puts the wheel centre a few mm along the rail:
-        # at the very ends of the rail, keep it on the surface
-        q = q._replace(S=np.clip(q.S, *surface.S_range))
-        out.append(touch_side(surface, getattr(ws, side), q, near))
-    return out
+    """Both wheels' SideTouch at the positions k (index array) and rolls θ[k], by full searches."""
+    return [touch_side(getattr(rails, side), getattr(ws, side), q, near)
+            for side, q in zip(SIDES, _side_queries(rails, ws, frames, k, y, theta, yaw))]
+
+
+def follow_side(surface, wheel, q, k, seeds):
+    """One wheel's lift and its slope at positions k from its seeds followed (:func:`~switchsurf.contact.tracking.follow`).
+
+    Parameters
+    ----------
+    surface : RunningSurface
+        The rail.
+    wheel : WheelProfile
+        The wheel.
+    q : SideQuery
+        Where it is, at the positions k.
+    k : ndarray of int, shape (m,)
+        The positions (increasing).
+    seeds : Seeds
+        The minima to follow (of these positions and others).
+
+    Returns
+    -------
+    dz, slope : ndarray, shape (m,)
+        As :class:`SideTouch`'s; NaN where no seed was followed to a minimum.
+    moved : Seeds
+        The minima reached, as the seeds of the next step.
+    """
+    m = k.size
+    query = check_query(surface, wheel, q.S, q.shift, q.roll, q.yaw, q.pivot, 0.0)
+    pl = Placement(surface, wheel, query)
+    at = np.searchsorted(k, seeds.p)
+    mine = (at < m) & (k[np.minimum(at, m - 1)] == seeds.p)
+    lp = at[mine]
+    fo = follow(pl, lp, seeds.s[mine], seeds.x[mine])
+    v = np.flatnonzero(fo.valid)
+    lp_v = lp[v]
+    moved = Seeds(k[lp_v], fo.s[v], fo.X[v, 0] - pl.S[lp_v])
+    dz = np.full(m, np.nan)
+    slope = np.full(m, np.nan)
+    if v.size:
+        order = np.lexsort((fo.G[v], lp_v))
+        first = np.ones(order.size, bool)
+        first[1:] = lp_v[order][1:] != lp_v[order][:-1]
+        w = v[order[first]]                                 # each position's deepest minimum
+        i = lp[w]
+        nh = fo.normal[w] / fo.normal[w, 2:3]
+        slope[i] = -np.einsum("ni,ni->n", nh, np.cross(q.axis[i], fo.X[w] - pl.C[i]))
+        dz[i] = -fo.G[w] + q.lift[i]
+    return dz, slope, moved
+
+
+def _roll_steps(lifts, k, theta0, half):
+    """The roll solve of the module docstring at positions k from rolls θ0; ``lifts(k, θ)`` gives both sides'
+    (dz, slope) pairs. Returns the rolls, the steps taken and each side's dz at the last step."""
+    n = k.size
+    theta = theta0.astype(float).copy()
+    pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
+    neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
+    prev = np.full((3, n), np.nan)           # the previous evaluation's roll, f and f′
+    its = np.zeros(n, dtype=int)
+    last = np.full((2, n), np.nan)
+    active = np.arange(n)
+    for _ in range(MAX_ITERATIONS):
+        if active.size == 0:
+            break
+        th = theta[active]
+        (dl, sl), (dr, sr) = lifts(k[active], th)
+        last[:, active] = dl, dr
+        f = dl - dr
+        fp = sl - sr
+        its[active] += 1
+        now = np.array([th, f, fp])
+        cubic = hermite_root(now, prev[:, active])
+        prev[:, active] = now
+        pos[:, active] = np.where(f > 0, [th, f, fp], pos[:, active])
+        neg[:, active] = np.where(f < 0, [th, f, fp], neg[:, active])
+        a, b = pos[0, active], neg[0, active]
+        bracketed = np.isfinite(a) & np.isfinite(b)
+        width = np.where(bracketed, np.abs(a - b), np.inf)
+        done = (np.abs(f) <= LIFT_TOL) | (width <= 4e-16 * np.maximum(1.0, np.abs(th)))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = th - f / fp
+        # before a bracket: Newton if its slope has the usual sign (f falls as the roll grows), else the
+        # rigid-axle estimate f ≈ f − 2bθ; steps at most MAX_STEP
+        guess = np.where(np.isfinite(newton) & (fp < 0), newton, th + f / (2.0 * half))
+        guess = th + np.clip(guess - th, -MAX_STEP, MAX_STEP)
+        lo, hi = np.fmin(a, b), np.fmax(a, b)
+        inside = np.isfinite(cubic) & (cubic > lo) & (cubic < hi)
+        step = np.where(bracketed, np.where(inside, cubic, 0.5 * (lo + hi)), guess)
+        theta[active] = np.where(done, th, step)
+        active = active[~done]
+    return theta, its, last, active
 
 
 def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
@@ -728,9 +892,16 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     evaluations (:func:`hermite_root`: the slope grows along the roll where
     a contact climbs a flange, and Newton's steps converge slowly there),
     or bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
-    bracket is as narrow as rounding allows. The steps ask each wheel for its
-    deepest contact alone (``near`` = 0, the search's cheapest); one last
-    evaluation at the solved rolls lists every contact within ``near``.
+    bracket is as narrow as rounding allows.
+
+    The first step searches each wheel in full for its deepest contact
+    (``near`` = 0, the search's cheapest); the later steps follow the minima
+    found (:mod:`~switchsurf.contact.tracking`). The roll they settle on is
+    checked by a full search of both wheels, listing every contact within
+    ``near``: where its lifts are those followed (to :data:`TRACK_TOL`, or
+    f within :data:`LIFT_TOL`), that is the answer; elsewhere its contacts
+    are followed too and the roll solved again from there, at most
+    :data:`MAX_ROUNDS` times, then by full searches at every step.
 
     Parameters
     ----------
@@ -755,49 +926,77 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     n = S.size
     frames = rails.frames(S)
     theta = np.zeros(n)
-    pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
-    neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
-    prev = np.full((3, n), np.nan)           # the previous evaluation's roll, f and f′
     its = np.zeros(n, dtype=int)
-    active = np.arange(n)
-    for _ in range(MAX_ITERATIONS):
-        if active.size == 0:
+    searches = np.zeros(n, dtype=int)
+    seeds = {side: Seeds.none() for side in SIDES}
+    left, right, dz = [None] * n, [None] * n, np.full(n, np.nan)
+
+    def followed(k, th):
+        out = []
+        qs = _side_queries(rails, ws, frames, k, y, th, yaw)
+        for side, q in zip(SIDES, qs):
+            surface, wheel = getattr(rails, side), getattr(ws, side)
+            d, sl, moved = follow_side(surface, wheel, q, k, seeds[side])
+            lost = np.flatnonzero(~np.isfinite(d))
+            if lost.size:                      # no seed (the first step), or every seed lost: seeds from the
+                kl = k[lost]                   # coarse grid's valleys, followed
+                ql = _take_query(q, lost)
+                P, s, x = valleys(surface, wheel, check_query(surface, wheel, ql.S, ql.shift, ql.roll, ql.yaw,
+                                                              ql.pivot, 0.0))
+                fresh = Seeds(kl[P], s, x)
+                d2, sl2, moved2 = follow_side(surface, wheel, ql, kl, fresh)
+                d[lost], sl[lost] = d2, sl2
+                moved = moved.add(moved2)
+                searches[kl] += 1
+                still = lost[~np.isfinite(d2)]
+                if still.size:                 # no valley followed to its bottom: the full search
+                    st = touch_side(surface, wheel, _take_query(q, still), 0.0)
+                    d[still], sl[still] = st.dz, st.slope
+                    moved = moved.add(Seeds.of_touches(k[still], st.touches))
+                    searches[k[still]] += 1
+            seeds[side] = seeds[side].replace(k, moved)
+            out.append((d, sl))
+        return out
+
+    def searched(k, th):
+        L, R = _evaluate(rails, ws, frames, k, y, th, yaw, 0.0)
+        searches[k] += 1
+        return (L.dz, L.slope), (R.dz, R.slope)
+
+    todo = np.arange(n)
+    for round_ in range(MAX_ROUNDS + 1):
+        lifts = followed if round_ < MAX_ROUNDS else searched
+        th, steps, last, stuck = _roll_steps(lifts, todo, theta[todo], ws.half)
+        its[todo] += steps
+        theta[todo] = th
+        if stuck.size:
+            i = int(todo[stuck[0]])
+            raise ContactError(f"the wheelset's roll was not found in {MAX_ITERATIONS} steps at S = {S[i]:.6g} m, "
+                               f"y = {y[i]:.6g} m (last roll {theta[i]:.6g} rad)", S=float(S[i]),
+                               fix="check that both wheels stand on their rails there")
+        # the check: both wheels searched in full at the solved rolls, every contact within ``near`` listed
+        L, R = _evaluate(rails, ws, frames, todo, y, th, yaw, near)
+        searches[todo] += 2
+        agree = (np.abs(L.dz - R.dz) <= LIFT_TOL) | ((np.abs(L.dz - last[0]) <= TRACK_TOL)
+                                                      & (np.abs(R.dz - last[1]) <= TRACK_TOL))
+        if round_ == MAX_ROUNDS:
+            agree[:] = True
+        for j in np.flatnonzero(agree):
+            i = int(todo[j])
+            left[i], right[i], dz[i] = L.touches[j], R.touches[j], 0.5 * (L.dz[j] + R.dz[j])
+        again = np.flatnonzero(~agree)
+        if again.size == 0:
             break
-        th = theta[active]
-        L, R = _evaluate(rails, ws, frames, active, y, th, yaw, 0.0)      # the deepest contact alone
-        f = L.dz - R.dz
-        fp = L.slope - R.slope
-        its[active] += 1
-        now = np.array([th, f, fp])
-        cubic = hermite_root(now, prev[:, active])
-        prev[:, active] = now
-        pos[:, active] = np.where(f > 0, [th, f, fp], pos[:, active])
-        neg[:, active] = np.where(f < 0, [th, f, fp], neg[:, active])
-        a, b = pos[0, active], neg[0, active]
-        bracketed = np.isfinite(a) & np.isfinite(b)
-        width = np.where(bracketed, np.abs(a - b), np.inf)
-        done = (np.abs(f) <= LIFT_TOL) | (width <= 4e-16 * np.maximum(1.0, np.abs(th)))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            newton = th - f / fp
-        # before a bracket: Newton if its slope has the usual sign (f falls as the roll grows), else the
-        # rigid-axle estimate f ≈ f − 2bθ; steps at most MAX_STEP
-        guess = np.where(np.isfinite(newton) & (fp < 0), newton, th + f / (2.0 * ws.half))
-        guess = th + np.clip(guess - th, -MAX_STEP, MAX_STEP)
-        lo, hi = np.fmin(a, b), np.fmax(a, b)
-        inside = np.isfinite(cubic) & (cubic > lo) & (cubic < hi)
-        step = np.where(bracketed, np.where(inside, cubic, 0.5 * (lo + hi)), guess)
-        theta[active] = np.where(done, th, step)
-        active = active[~done]
-    if active.size:
-        i = int(active[0])
-        raise ContactError(f"the wheelset's roll was not found in {MAX_ITERATIONS} steps at S = {S[i]:.6g} m, "
-                           f"y = {y[i]:.6g} m (last roll {theta[i]:.6g} rad)", S=float(S[i]),
-                           fix="check that both wheels stand on their rails there")
-    # every contact within ``near``, at the solved poses: the same deepest contact (the search with
-    # near = 0 only skips refining the others), so the same dz
-    everyone = np.arange(n)
-    L, R = _evaluate(rails, ws, frames, everyone, y, theta, yaw, near)
-    return WheelsetSolution(0.5 * (L.dz + R.dz), theta, L.touches, R.touches, its)
+        for side, T in zip(SIDES, (L, R)):
+            seeds[side] = seeds[side].add(Seeds.of_touches(todo[again], [T.touches[j] for j in again]))
+        todo = todo[again]
+    return WheelsetSolution(dz, theta, left, right, its, searches)
+
+
+def _take_query(q, idx):
+    """The SideQuery of some positions only."""
+    return q._replace(S=q.S[idx], shift=q.shift[idx], roll=q.roll[idx], yaw=q.yaw[idx], lift=q.lift[idx],
+                      axis=q.axis[idx])
 
 
 def hermite_root(a, b, steps=8):
