@@ -130,7 +130,10 @@ __all__ = ["Contact", "FirstTouch", "ContactScan", "ContactError", "first_touch"
 #: Spacing (m) of the coarse pass's profile points along the wheel's arc length.
 GRID_SPACING = 1.5e-3
 #: The coarse pass's locus solves: tolerance (rad) and steps at most (a few give µm upper bounds of g).
-COARSE_TOL_PHI = 1e-7
+#: A solve stops at a point whose next step is below the tolerance, so its φ is off by about that much and
+#: its g by ½·ρ·(1e-6)² ≈ 2e-13 m, and ∂G/∂φ there is below ρ·1e-6 ≈ 5e-7 m/rad: under ``EDGE_F``, which
+#: tells a solve that stopped at the rail's edge.
+COARSE_TOL_PHI = 1e-6
 COARSE_STEPS = 3
 #: Slack (m) on the coarse pass's values when choosing what to refine: its locus solve takes at most a
 #: few steps, so its gaps are upper bounds good to a few µm where it matters.
