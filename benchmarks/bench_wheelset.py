@@ -133,8 +133,11 @@ def table(quick):
         c.remove()
     th = sum(c.seconds for c in clocks)
     pts = sum(c.points for c in clocks)
-    print(f"   first-touch evaluations of both wheels per position: mean {sol.iterations.mean():.2f}, "
-          f"max {sol.iterations.max()}; height takes {th / total * 100:.0f} % of the time "
+    searches = getattr(sol, "searches", None)                 # full searches of a wheel (both wheels')
+    searched = (f", full searches of a wheel {searches.mean() / 2:.2f} (max {searches.max() / 2:.1f})"
+                if searches is not None else "")
+    print(f"   roll steps per position: mean {sol.iterations.mean():.2f}, "
+          f"max {sol.iterations.max()}{searched}; height takes {th / total * 100:.0f} % of the time "
           f"({pts / n:.0f} points per position); with a height as fast as NdBSpline: "
           f"{n / (total - th + pts * per_point):.0f} positions/s")
 

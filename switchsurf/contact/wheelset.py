@@ -41,6 +41,19 @@ would leave the bracket), every position on its own: a table's positions are sol
 one's result is the same whatever the others (bit for bit), so a table
 split over processes is identical to the one-process table.
 
+A roll step does not search either wheel in full: between steps close
+together the minima of each wheel's gap move by a fraction of a millimetre,
+so each is followed from where it was (:mod:`~switchsurf.contact.tracking`:
+Newton's method in the profile point and the circle's angle, a descent along
+the contact locus where that fails), starting from the valleys of the
+search's coarse grid. The roll they settle on is checked by a full search of
+both wheels (:func:`~switchsurf.first_touch`'s, every contact within
+``near``), which gives the answer: where its two lifts do not agree (the
+steps followed the wrong minima), its contacts are followed too and the roll
+solved again (:func:`solve_wheelsets`). A position of the demo table takes
+about 3.6 roll steps, a look at each wheel's coarse grid and about one full
+search of each wheel, where every step used to search both in full.
+
 Curved and canted track
 -----------------------
 :meth:`RailPair.from_track` puts the rails on the Track's own left and right
@@ -80,7 +93,7 @@ from .wheel import WheelProfile
 
 __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSolution", "wheelset_contact",
            "solve_wheelsets", "follow_side", "Seeds", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
-           "TRACK_TOL", "MAX_ROUNDS", "SAME_SEED",
+           "CHECK_TOL", "MAX_ROUNDS", "SAME_SEED",
            "hermite_root"]
 
 #: Largest |sin| of the bank angle between a rail curve's frame and the centre line's that
@@ -92,8 +105,10 @@ LIFT_TOL = 1e-10
 MAX_ITERATIONS = 60
 #: Largest roll step (rad) before the root is bracketed.
 MAX_STEP = 0.02
-#: A check's full search agrees with the followed minima when each wheel's lift is theirs to this (m).
-TRACK_TOL = 1e-10
+#: A check's full search confirms the followed roll when its two lifts agree to this (m): 1 nm, ten times
+#: LIFT_TOL, which the followed steps meet, for the ends of runs of rail (found to 0.1 nm along the profile
+#: by two different searches); f is continuous, so a larger |f| means the steps followed the wrong minima.
+CHECK_TOL = 1e-9
 #: Rounds of followed roll steps, each checked by a full search, before every step searches in full.
 MAX_ROUNDS = 3
 #: Two seeds of one position closer than this along the profile (m) are one.
@@ -842,21 +857,19 @@ def follow_side(surface, wheel, q, k, seeds):
 
 def _roll_steps(lifts, k, theta0, half):
     """The roll solve of the module docstring at positions k from rolls θ0; ``lifts(k, θ)`` gives both sides'
-    (dz, slope) pairs. Returns the rolls, the steps taken and each side's dz at the last step."""
+    (dz, slope) pairs. Returns the rolls, the steps taken and the positions (of k) not solved."""
     n = k.size
     theta = theta0.astype(float).copy()
     pos = np.full((3, n), np.nan)            # a roll where f > 0 (the left wheel needs more lift), f, f′ there
     neg = np.full((3, n), np.nan)            # a roll where f < 0, f, f′ there
     prev = np.full((3, n), np.nan)           # the previous evaluation's roll, f and f′
     its = np.zeros(n, dtype=int)
-    last = np.full((2, n), np.nan)
     active = np.arange(n)
     for _ in range(MAX_ITERATIONS):
         if active.size == 0:
             break
         th = theta[active]
         (dl, sl), (dr, sr) = lifts(k[active], th)
-        last[:, active] = dl, dr
         f = dl - dr
         fp = sl - sr
         its[active] += 1
@@ -880,7 +893,7 @@ def _roll_steps(lifts, k, theta0, half):
         step = np.where(bracketed, np.where(inside, cubic, 0.5 * (lo + hi)), guess)
         theta[active] = np.where(done, th, step)
         active = active[~done]
-    return theta, its, last, active
+    return theta, its, active
 
 
 def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
@@ -894,14 +907,18 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
     or bisection where that is not strictly inside the bracket. A position is done when |f| <= :data:`LIFT_TOL` or its
     bracket is as narrow as rounding allows.
 
-    The first step searches each wheel in full for its deepest contact
-    (``near`` = 0, the search's cheapest); the later steps follow the minima
-    found (:mod:`~switchsurf.contact.tracking`). The roll they settle on is
-    checked by a full search of both wheels, listing every contact within
-    ``near``: where its lifts are those followed (to :data:`TRACK_TOL`, or
-    f within :data:`LIFT_TOL`), that is the answer; elsewhere its contacts
-    are followed too and the roll solved again from there, at most
-    :data:`MAX_ROUNDS` times, then by full searches at every step.
+    The steps follow each wheel's minima (:mod:`~switchsurf.contact.tracking`):
+    at the first, the valleys of the search's coarse grid
+    (:func:`~switchsurf.contact.search.valleys`); at the later ones, the
+    minima the last step reached. A wheel whose minima are all lost is
+    searched in full (``near`` = 0). The roll they settle on is checked by a
+    full search of both wheels, listing every contact within ``near``: where
+    its two lifts agree (|f| <= :data:`CHECK_TOL`), that is the answer;
+    elsewhere (the steps followed the wrong minima: a valley the coarse grid
+    did not show, a flange that came into contact) its contacts are followed
+    too and the roll solved again from there, at most :data:`MAX_ROUNDS`
+    times, then by full searches at every step, the last round's answer
+    taken as it is.
 
     Parameters
     ----------
@@ -960,13 +977,13 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
 
     def searched(k, th):
         L, R = _evaluate(rails, ws, frames, k, y, th, yaw, 0.0)
-        searches[k] += 1
+        searches[k] += 2
         return (L.dz, L.slope), (R.dz, R.slope)
 
     todo = np.arange(n)
     for round_ in range(MAX_ROUNDS + 1):
         lifts = followed if round_ < MAX_ROUNDS else searched
-        th, steps, last, stuck = _roll_steps(lifts, todo, theta[todo], ws.half)
+        th, steps, stuck = _roll_steps(lifts, todo, theta[todo], ws.half)
         its[todo] += steps
         theta[todo] = th
         if stuck.size:
@@ -977,8 +994,7 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
         # the check: both wheels searched in full at the solved rolls, every contact within ``near`` listed
         L, R = _evaluate(rails, ws, frames, todo, y, th, yaw, near)
         searches[todo] += 2
-        agree = (np.abs(L.dz - R.dz) <= LIFT_TOL) | ((np.abs(L.dz - last[0]) <= TRACK_TOL)
-                                                      & (np.abs(R.dz - last[1]) <= TRACK_TOL))
+        agree = np.abs(L.dz - R.dz) <= CHECK_TOL
         if round_ == MAX_ROUNDS:
             agree[:] = True
         for j in np.flatnonzero(agree):
@@ -1147,7 +1163,8 @@ class WheelsetContact:
     S, y, yaw : float
         The position asked for: centre-line S (m), lateral place (m), yaw (rad).
     iterations : int
-        Evaluations of both wheels' first touch the solve took.
+        Roll steps the solve took, each an evaluation of both wheels' lift
+        (:func:`solve_wheelsets`).
     """
 
     dz: float
