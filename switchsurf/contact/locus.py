@@ -34,7 +34,7 @@ from .placement import ProfilePoints, take_pairs
 __all__ = ["Locus", "solve_locus", "Brackets", "Refined", "refine_brackets", "TOL_PHI", "TOL_S",
            "LOCUS_STEPS", "OFF_CENTRE_STARTS", "REFINE_TOL_G", "REFINE_STEPS", "EDGE_F", "EDGE_DS", "EDGE_TOL_PHI",
            "NEARBY_STARTS", "find_edge", "EDGE_TOL_S", "EDGE_SPLIT", "newton_minimum", "NewtonMinimum",
-           "NEWTON_STEPS", "NEWTON_DS", "NEWTON_DPHI", "NEWTON_MAX_DS"]
+           "NEWTON_STEPS", "NEWTON_DS", "NEWTON_DPHI", "NEWTON_MAX_DS", "NEWTON_SLIDE"]
 
 #: Convergence of a tight locus solve (rad in φ): the refinement's and the final evaluation's.
 TOL_PHI = 1e-11
@@ -64,6 +64,8 @@ NEWTON_DS = 1e-6
 NEWTON_DPHI = 1e-6
 #: Newton's largest step in s (m).
 NEWTON_MAX_DS = 3e-3
+#: Newton's step in s (m) where G is not convex there: down the slope of g.
+NEWTON_SLIDE = 5e-4
 #: Parts into which each step of :func:`find_edge` splits its interval.
 EDGE_SPLIT = 16
 #: Width (m) in s to which :func:`find_edge` narrows the end of a run of rail: g, falling towards it with a
@@ -505,10 +507,13 @@ def newton_minimum(pl, p, s, phi, steps=NEWTON_STEPS):
     ``NEWTON_DPHI``), the three points of a step read in one evaluation. A
     step is at most ``NEWTON_MAX_DS`` in s. A pair has converged when its
     step is below ``TOL_S`` and ``TOL_PHI``; that step is taken and the gap
-    read there. It fails where a point has no rail, where the Hessian is not
-    positive definite (no valley's bottom near: a ridge, a saddle, or a
-    crease such as the rail's edge, where the gradient jumps), where a step
-    leaves the profile, or in ``steps`` steps.
+    read there. Where G is not convex at a step's point (a shoulder beside a
+    valley, a ridge), the step slides ``NEWTON_SLIDE`` down the slope of g
+    along s instead, the circle's angle by its own Newton step; a pair
+    converges only where G is convex. It fails where a point has no rail,
+    where G is concave along the circle, where a step leaves the profile, or
+    in ``steps`` steps (a crease such as the rail's edge, where the gradient
+    jumps, is not a stationary point).
 
     Parameters
     ----------
@@ -545,17 +550,22 @@ def newton_minimum(pl, p, s, phi, steps=NEWTON_STEPS):
         h_pp = (v.F[2 * m:] - gf) / NEWTON_DPHI
         h_sp = 0.5 * ((v.F[m:2 * m] - gf) / ds + (v.Gs[2 * m:] - gs) / NEWTON_DPHI)
         det = h_ss * h_pp - h_sp * h_sp
-        ok &= (h_ss > 0) & (h_pp > 0) & (det > 0)
+        convex = (h_ss > 0) & (h_pp > 0) & (det > 0)
+        ok &= h_pp > 0
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             d_s = -(h_pp * gs - h_sp * gf) / det
             d_p = -(h_ss * gf - h_sp * gs) / det
+            # not convex in s (a shoulder, or beyond a valley's inflection): down the slope of g, NEWTON_SLIDE
+            # along s, the circle's angle by its own Newton step
+            d_s = np.where(convex, d_s, -np.sign(gs) * NEWTON_SLIDE)
+            d_p = np.where(convex, d_p, -gf / h_pp)
             scale = np.minimum(1.0, NEWTON_MAX_DS / np.abs(d_s))
         ok &= np.isfinite(d_s) & np.isfinite(d_p)
         s_new = sj + scale * d_s
         ok &= (s_new >= 0.0) & (s_new <= L)
         failed[j[~ok]] = True
         s[j[ok]], phi[j[ok]] = s_new[ok], pj[ok] + scale[ok] * d_p[ok]
-        done[j[ok & (np.abs(d_s) < TOL_S) & (np.abs(d_p) < TOL_PHI)]] = True
+        done[j[ok & convex & (np.abs(d_s) < TOL_S) & (np.abs(d_p) < TOL_PHI)]] = True
     valid = done & ~failed
     G = np.full(k, np.nan)
     X = np.full((k, 3), np.nan)
