@@ -138,6 +138,8 @@ COARSE_STEPS = 3
 #: Slack (m) on the coarse pass's values when choosing what to refine: its locus solve takes at most a
 #: few steps, so its gaps are upper bounds good to a few µm where it matters.
 COARSE_MARGIN = 1e-4
+#: The locus solves' steps at most for :func:`valleys` (seeds, refined where they are followed).
+VALLEY_STEPS = 1
 #: Parts into which the fine pass splits a coarse interval where g may be low (1.5 mm / 15 = 0.1 mm).
 FINE_SPLIT = 15
 #: The fine pass's locus solves: steps at most (they start from their neighbours' angles).
@@ -250,9 +252,9 @@ def _over_the_rail(pl, s_grid, y_lo, y_hi):
     return inside & np.isfinite(y_lo)[:, None]
 
 
-def _coarse_pass(pl, query, fine=True):
+def _coarse_pass(pl, query, fine=True, steps=COARSE_STEPS):
     """Step 1 (module docstring): g and g′ on the coarse grid, at every position; a ``CoarseGap``
-    (without ``fine``, the coarse grid alone: no fine pass).
+    (without ``fine``, the coarse grid alone: no fine pass), each locus solved in ``steps`` at most.
 
     Raises ContactError for a position where no profile point meets the rail.
     """
@@ -262,7 +264,7 @@ def _coarse_pass(pl, query, fine=True):
     P, I = np.nonzero(_over_the_rail(pl, s_grid, y_lo, y_hi))
     g = pl.points(P, s_grid[I])
     _, _, zero = pl.phi_bounds(P, g)
-    r = solve_locus(pl, P, g, zero, COARSE_TOL_PHI, maxit=COARSE_STEPS)
+    r = solve_locus(pl, P, g, zero, COARSE_TOL_PHI, maxit=steps)
     G = np.full((n, M), np.nan)
     D = np.full((n, M), np.nan)
     PH = np.full((n, M), np.nan)
@@ -703,7 +705,7 @@ def valleys(surface, wheel, query, margin=COARSE_MARGIN):
         A position where no profile point meets the rail.
     """
     pl = Placement(surface, wheel, query)
-    c = _coarse_pass(pl, query, fine=False)
+    c = _coarse_pass(pl, query, fine=False, steps=VALLEY_STEPS)
     G = np.where(c.valid, c.G, np.inf)
     pad = np.full((G.shape[0], 1), np.inf)
     left, right = np.concatenate([pad, G[:, :-1]], axis=1), np.concatenate([G[:, 1:], pad], axis=1)
