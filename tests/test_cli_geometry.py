@@ -86,8 +86,10 @@ def test_geometry_of_a_pair_of_slices_files(tmp_path):
     right = ss.SwitchSurface.from_slices(rail, side="right")
     rails = ss.RailPair.by_gauge(left, right, gauge=1.435, depth=0.014)
     assert_same_table(csv, ss.contact_geometry(rails, ss.demo.wheelset(), [1.5], np.linspace(-0.004, 0.004, 5)))
-    # mirror-image rails and wheels: delta r odd in y, nothing at the centre
-    np.testing.assert_allclose(csv["delta_r"], -csv["delta_r"][::-1], rtol=0, atol=1e-12)
+    # mirror-image rails and wheels: delta r odd in y, nothing at the centre; off the centre to 1e-8 m, as in
+    # test_wheelset's symmetric track: each search stops where the gap is within 1e-12 m of its minimum, which
+    # places a contact on a conformal tread (where the gap is that flat over µm) nm apart in the mirrored searches
+    np.testing.assert_allclose(csv["delta_r"], -csv["delta_r"][::-1], rtol=0, atol=1e-8)
     assert abs(csv["delta_r"][2]) < 1e-15
 
 

@@ -16,6 +16,8 @@
 - :mod:`~switchsurf.contact.wheelset` — a rigid wheelset on a pair of rails
   (:class:`Wheelset`, :class:`RailPair`, :func:`wheelset_contact`): the lift
   and roll at which both wheels touch;
+- :mod:`~switchsurf.contact.tracking` — the minima of a wheel's gap followed
+  from one roll step of the wheelset to the next;
 - :mod:`~switchsurf.contact.geometry_table` — the contact geometry functions
   over S × y (:func:`contact_geometry`, :class:`ContactGeometry`);
 - :mod:`~switchsurf.contact.conicity` — the equivalent conicity of a Δr(y)

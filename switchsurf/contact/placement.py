@@ -495,13 +495,11 @@ class Placement:
         q = np.stack([rho * s, eta, -rho * c], axis=-1)
         X = self.C[p] + np.einsum("kij,kj->ki", R, q)
         h, hS, hy = rail_height(self.surface, X[:, 0], X[:, 1])
-        Rq_s, Rq_phi = self._tangents(R, g, c, s)
-        Rq_pp = np.einsum("kij,kj->ki", R, np.stack([-rho * s, np.zeros_like(rho), rho * c], axis=-1))
-
-        def dot(v):
-            return v[:, 2] - hS * v[:, 0] - hy * v[:, 1]
-
-        return GapValues(G=X[:, 2] - h, F=dot(Rq_phi), Gs=dot(Rq_s), D=dot(Rq_pp), X=X, h=h)
+        # n_h·(R·v) = (Rᵀn_h)·v with n_h = (−h_S, −h_y, 1): the derivatives of G along the wheel's own
+        # q_φ = (ρc, 0, ρs), q_s = (ρ′s, η′, −ρ′c) and q_φφ = (−ρs, 0, ρc)
+        w = np.einsum("kij,ki->kj", R, np.stack([-hS, -hy, np.ones_like(hS)], axis=-1))
+        ws, wc = w[:, 0] * s - w[:, 2] * c, w[:, 0] * c + w[:, 2] * s
+        return GapValues(G=X[:, 2] - h, F=rho * wc, Gs=g.drho * ws + g.deta * w[:, 1], D=-rho * ws, X=X, h=h)
 
     def contact(self, i, k, g, values, tangents, g_min):
         """The :class:`~switchsurf.contact.Contact` of pair k, at position i, for a first touch with lowest gap ``g_min``.

@@ -39,19 +39,22 @@ Each step is a function of its own, passing small records
 
 1. ``_coarse_pass`` — g and g′ on a grid of profile points, every
    ``GRID_SPACING`` (1.5 mm) of arc length, over the part of the wheel above
-   the rail's lateral extent, each locus solved in at most ``COARSE_STEPS``
-   (3) steps (enough to find the minima; g is then an upper bound good to µm
-   where it matters); a point whose circle has no rail at its bottom is
+   the rail's lateral extent (sampled once per distinct S), each locus solved
+   to ``COARSE_TOL_PHI`` (1e-6 rad) in at most ``COARSE_STEPS`` (3) steps
+   (enough to find the minima; g is then an upper bound good to µm where it
+   matters, to 1e-13 m where the solve converged); a point whose circle has no rail at its bottom is
    tried ahead and behind (a nose that begins ahead of the wheel), else left
    out. Then ``_fine_pass``: every interval where g may come within
    ``near`` of the lowest point (its lower end less a quarter of its width
    times its end slopes), or where the rail begins or ends, is split into
    ``FINE_SPLIT`` (15) parts, 0.1 mm: on worn, noisy and steep measured
    faces g has dips narrower than the coarse spacing, and ripples of the
-   profile points a mm apart. The grid then differs per position (padded).
+   profile points a mm apart. Each new point's locus is solved from two
+   starts, its neighbours' angles and the circle's bottom (once where the
+   two coincide), the lower kept. The grid then differs per position (padded).
    ``_at_edges``: grid points near the lowest whose circle's lowest point
-   over the rail is the rail's edge (∂G/∂φ ≠ 0 where the solve stops: a
-   yawed wheel over the end of a rail profile) are solved tightly, with
+   over the rail is the rail's edge (∂G/∂φ ≠ 0 where the solve stops, kept
+   from the solve: a yawed wheel over the end of a rail profile) are solved tightly, with
    the slope of g along the edge (``solve_locus(edge=True)``).
 2. ``_candidates`` — every sign change of g′ from − to + between
    neighbouring points brackets a local minimum, and so does a run end where
@@ -71,7 +74,7 @@ Each step is a function of its own, passing small records
    ``TOL_S`` (1e-9 m) or the tangents at its ends show that g cannot fall
    more than 1e-12 m below the best point: a true stationary point of G in
    both s and φ (or the crease where g′ jumps). A bracket at a rail end is
-   narrowed to the end by bisection (:func:`~switchsurf.contact.locus.find_edge`). The lowest grid
+   narrowed to the end, to 0.1 nm, by 16-section (:func:`~switchsurf.contact.locus.find_edge`). The lowest grid
    point also competes, so a flat (degenerate) minimum without a sign change
    is not lost.
 4. ``_finalists`` solves every candidate's locus tightly;
@@ -86,6 +89,12 @@ The rail height and its gradient come from one function, :func:`rail_height`,
 built on the surfaces' public ``height(S, y, gradient=True)``. The only other
 read of the surface is its lateral extent near each position (sampled with
 ``local_point``), which picks the profile points that lie over the rail.
+
+A wheelset's roll steps (:mod:`~switchsurf.contact.wheelset`) need each
+wheel's deepest contact at rolls close together: :func:`valleys` gives the
+coarse grid's valleys to start from, which
+:mod:`~switchsurf.contact.tracking` follows; :func:`search_query` is the
+full search of a checked query, which checks the roll they settle on.
 
 Limits
 ------
