@@ -161,25 +161,22 @@ def solve_locus(pl, p, g, phi0, tol, maxit=LOCUS_STEPS, multistart=True, edge=Fa
 
 
 def _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart):
-    """solve_locus with ``edge``: where the pair's solve stopped at the rail's edge (|∂G/∂φ| > ``EDGE_F``),
-    the points ``EDGE_DS`` either side solved from the same start and the central difference of g taken."""
-    r = solve_locus(pl, p, g, phi0, tol, maxit, multistart=multistart, nearby=True)
-    e = np.flatnonzero(r.valid & (np.abs(r.F) > EDGE_F))
-    if e.size == 0:
-        return r
-    m = e.size
+    """solve_locus with ``edge``: the pairs and the points ``EDGE_DS`` either side solved together (one
+    iteration, not one after the other), the central difference of g taken where the pair's solve stopped at
+    the rail's edge (|∂G/∂φ| > ``EDGE_F``)."""
+    m = p.size
     L = pl.wheel.length
-    sp = np.concatenate([np.clip(g.s[e] - EDGE_DS, 0.0, L), np.clip(g.s[e] + EDGE_DS, 0.0, L)])
-    pp = np.tile(p[e], 2)
-    r2 = solve_locus(pl, pp, pl.points(pp, sp), np.tile(phi0[e], 2), tol, maxit, multistart=multistart,
-                     nearby=True)
-    gm, gp = r2.G[:m], r2.G[m:]
-    both = r2.valid[:m] & r2.valid[m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[m:] > sp[:m])
+    sp = np.concatenate([g.s, np.clip(g.s - EDGE_DS, 0.0, L), np.clip(g.s + EDGE_DS, 0.0, L)])
+    pp = np.tile(p, 3)
+    g3 = ProfilePoints(*(np.concatenate([v, w]) for v, w in zip(g, pl.points(pp[m:], sp[m:]))))
+    r3 = solve_locus(pl, pp, g3, np.tile(phi0, 3), tol, maxit, multistart=multistart, nearby=True)
+    r = r3.take(slice(0, m))
+    gm, gp = r3.G[m:2 * m], r3.G[2 * m:]
+    both = r3.valid[m:2 * m] & r3.valid[2 * m:] & np.isfinite(gm) & np.isfinite(gp) & (sp[2 * m:] > sp[m:2 * m])
+    at_edge = r.valid & (np.abs(r.F) > EDGE_F) & both
     with np.errstate(divide="ignore", invalid="ignore"):
-        fd = (gp - gm) / (sp[m:] - sp[:m])
-    Gs = r.Gs.copy()
-    Gs[e] = np.where(both, fd, Gs[e])
-    return r._replace(Gs=Gs)
+        fd = (gp - gm) / (sp[2 * m:] - sp[m:2 * m])
+    return r._replace(Gs=np.where(at_edge, fd, r.Gs))
 
 
 def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
