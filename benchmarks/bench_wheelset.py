@@ -6,8 +6,8 @@ Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
    demo turnout — the complete switch as the right rail, a plain stock rail
    (the mirrored incoming profile) as the left, placed by the gauge rule —
    over S × y, in this process (one core). Goal: >= 300 wheelset positions
-   per second. Printed: positions per second, the first-touch evaluations
-   (both wheels) a position takes, and the share of the time spent in the
+   per second. Printed: positions per second, the roll steps and the full
+   searches of a wheel a position takes, and the share of the time spent in the
    surfaces' ``height(S, y, gradient=True)`` (clocked from outside, as in
    ``bench_contact.py``), with what a faster height would give.
    ``ss.demo.rails()`` and ``ss.demo.wheelset()`` are used where the package
@@ -22,35 +22,33 @@ Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
 
 Measured (Linux x86_64, Intel Xeon, 2 CPUs shared with other work, Python
 3.11.7, numpy 2.4.6, scipy 1.17.1; two runs each, alternating, in one
-sitting; ``docs/development/speed.md`` says what changed). Against the
-single-wheel search as it was before its rewrite:
+sitting, the "before" with ``PYTHONPATH`` at a checkout of f74d1ec;
+``docs/development/speed.md`` says what changed). Before, every roll step
+searched both wheels in full; now the steps follow each wheel's minima
+(``switchsurf.contact.tracking``) and one full search of each wheel checks
+the roll they settle on:
 
 ==============================================  ==============  ==============
                                                 before          after
 ==============================================  ==============  ==============
-positions per second (goal >= 300)              278–294         401–416
-NdBSpline point evaluations per position        4119–4348       2901–2983
-first-touch evaluations per position, max       3.85, 6         3.60, 5
-share of the time in ``height``                 58–59 %         47 %
-thesis ``height``, large batch, × NdBSpline     0.50–0.51       0.46–0.48
+positions per second (goal >= 300)              107–118         367–386
+NdBSpline point evaluations per position        10,200–10,800   3090–3240
+roll steps per position, max                    3.60, 5         3.61, 5
+full searches of a wheel per position           4.60            1.00
+``height`` points per position                  8138            1970–1994
+share of the time in ``height``                 43–44 %         49–50 %
 ==============================================  ==============  ==============
 
-With the rewritten single-wheel search (which asks ``height`` for about
-10,000 points per position instead of 1,100; measured on that tree with
-this one's surfaces and wheelset solve laid over it): 82–86 positions per
-second before, 107–126 after (14,100–14,700 and 9,700–11,000 NdBSpline
-point evaluations per position); the same 3.85 → 3.60 evaluations per
-position.
-
+The table's values are the same to 5e-12 m in dz and 4e-11 rad in roll.
 Both rails are thesis-mode ``SwitchSurface`` s (the left a two-section
-plain rail). What is left is mostly the single-wheel search
-(``contact/search.py``, ``locus.py``, ``placement.py``): its own arithmetic
-is about half the time, and the number of points it asks ``height`` for
-sets the other half. Of that half the right rail's blend zones into the
-incoming and outgoing profiles (S < 3 m and S > 26 m; a fifth of the
-table's positions) take about half: their ``height`` still costs
-about 1 ms per call of a few hundred points and 1.5–3 µs per point in a
-large batch, against 0.2 ms and 0.3–0.4 µs between the sections.
+plain rail). Of what is left, about two thirds is the check's full search,
+most of it its fine pass over every 0.1 mm of the wheel where the gap is
+within ``near`` (0.5 mm) of the lowest: the price of listing every contact
+within ``near`` and missing none on a worn rail. The right rail's blend
+zones into the incoming and outgoing profiles (S < 3 m and S > 26 m; a
+fifth of the table's positions) cost the most per point: ``height`` there
+still takes about 1 ms per call of a few hundred points and 1.5–3 µs per
+point in a large batch, against 0.2 ms and 0.3–0.4 µs between the sections.
 """
 
 from __future__ import annotations
@@ -134,7 +132,8 @@ def table(quick):
     th = sum(c.seconds for c in clocks)
     pts = sum(c.points for c in clocks)
     searches = getattr(sol, "searches", None)                 # full searches of a wheel (both wheels')
-    searched = (f", full searches of a wheel {searches.mean() / 2:.2f} (max {searches.max() / 2:.1f})"
+    searched = (f", full searches of a wheel {searches.mean() / 2:.2f} (max {searches.max() / 2:.1f}) and a look "
+                "at its coarse grid's valleys"
                 if searches is not None else "")
     print(f"   roll steps per position: mean {sol.iterations.mean():.2f}, "
           f"max {sol.iterations.max()}{searched}; height takes {th / total * 100:.0f} % of the time "

@@ -727,8 +727,9 @@ class WheelsetSolution(NamedTuple):
         Roll steps each position took: evaluations of both wheels' lift,
         followed or searched.
     searches : ndarray of int, shape (n,)
-        Full searches of a wheel each position took, both wheels' counted
-        (the checks among them).
+        Full searches of a wheel each position took, both wheels' counted:
+        the checks, and the steps where a wheel had no minimum left to
+        follow (a look at the coarse grid's valleys is not counted).
     """
 
     dz: np.ndarray
@@ -964,7 +965,6 @@ def solve_wheelsets(rails, ws, S, y, yaw, near=0.0005):
                 d2, sl2, moved2 = follow_side(surface, wheel, ql, kl, fresh)
                 d[lost], sl[lost] = d2, sl2
                 moved = moved.add(moved2)
-                searches[kl] += 1
                 still = lost[~np.isfinite(d2)]
                 if still.size:                 # no valley followed to its bottom: the full search
                     st = touch_side(surface, wheel, _take_query(q, still), 0.0)
