@@ -759,12 +759,31 @@ class Seeds(NamedTuple):
 
     @classmethod
     def none(cls):
-        """No seeds."""
+        """No seeds.
+
+        Returns
+        -------
+        Seeds
+            Empty arrays.
+        """
         return cls(np.zeros(0, dtype=int), np.zeros(0), np.zeros(0))
 
     @classmethod
     def of_touches(cls, k, touches):
-        """Every contact of the first touches at positions k, as seeds."""
+        """Every contact of the first touches at positions k, as seeds.
+
+        Parameters
+        ----------
+        k : ndarray of int, shape (m,)
+            The positions.
+        touches : list of FirstTouch
+            One per position of k.
+
+        Returns
+        -------
+        Seeds
+            Each contact's profile point and place ahead of the wheel centre.
+        """
         rows = [(int(i), c.s_wheel, c.x_wheel) for i, t in zip(k, touches) for c in t.contacts]
         if not rows:
             return cls.none()
@@ -772,7 +791,20 @@ class Seeds(NamedTuple):
         return cls(np.array(p, dtype=int), np.array(s, dtype=float), np.array(x, dtype=float))
 
     def replace(self, k, new):
-        """These seeds with those of the positions k replaced by ``new``; ordered by position, each place once."""
+        """These seeds with those of the positions k replaced by ``new``; ordered by position, each place once.
+
+        Parameters
+        ----------
+        k : ndarray of int
+            The positions whose seeds are dropped.
+        new : Seeds
+            The seeds put in.
+
+        Returns
+        -------
+        Seeds
+            Two seeds of a position closer than :data:`SAME_SEED` along the profile are one.
+        """
         keep = ~np.isin(self.p, k)
         p = np.concatenate([self.p[keep], new.p])
         s = np.concatenate([self.s[keep], new.s])
@@ -784,7 +816,18 @@ class Seeds(NamedTuple):
         return Seeds(p[first], s[first], x[first])
 
     def add(self, other):
-        """These seeds and ``other``'s, each place once."""
+        """These seeds and ``other``'s, each place once.
+
+        Parameters
+        ----------
+        other : Seeds
+            The seeds added.
+
+        Returns
+        -------
+        Seeds
+            Ordered by position.
+        """
         return self.replace(np.zeros(0, dtype=int), other)
 
 
