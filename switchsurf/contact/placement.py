@@ -471,6 +471,28 @@ class Placement:
         """
         return WheelTangents(*self._tangents(self.R[p], g, np.cos(phi), np.sin(phi)))
 
+    def normals(self, p, g, phi):
+        """The wheel surface's unit normals X_s × X_φ at pairs, turned upwards: shape (k, 3).
+
+        Parameters
+        ----------
+        p : ndarray of int, shape (k,)
+            Position index of each pair.
+        g : ProfilePoints
+            The pairs' profile quantities (:meth:`points`).
+        phi : ndarray, shape (k,)
+            Angle on each pair's circle (rad).
+
+        Returns
+        -------
+        ndarray, shape (k, 3)
+            At a minimum of the gap, the contact's normal (the rail's there).
+        """
+        tg = self.tangents(p, g, phi)
+        n = np.cross(tg.Xs, tg.Xphi)
+        n = n / np.linalg.norm(n, axis=1, keepdims=True)
+        return np.where(n[:, 2:3] < 0, -n, n)
+
     def evaluate(self, p, g, phi):
         """:class:`GapValues` of pairs (p, s) at angles φ, shape (k,): one read of the rail height.
 

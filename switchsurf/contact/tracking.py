@@ -143,10 +143,7 @@ def _newton(pl, p, s0, x0):
     normal = np.full((p.size, 3), np.nan)
     i = np.flatnonzero(r.valid)
     if i.size:
-        tg = pl.tangents(p[i], pl.points(p[i], r.s[i]), r.phi[i])
-        n = np.cross(tg.Xs, tg.Xphi)
-        n = n / np.linalg.norm(n, axis=1, keepdims=True)
-        normal[i] = np.where(n[:, 2:3] < 0, -n, n)
+        normal[i] = pl.normals(p[i], pl.points(p[i], r.s[i]), r.phi[i])
     return Followed(r.s, r.phi, r.G, r.X, normal, r.valid)
 
 
@@ -243,9 +240,6 @@ def _descend(pl, p, s0, x0):
         loc = solve_locus(pl, p[k_ok], pts, phi[k_ok], TOL_PHI, multistart=False)
         good = loc.valid & np.isfinite(loc.G)
         G[k_ok], phi[k_ok], X[k_ok] = loc.G, loc.phi, loc.X
-        tg = pl.tangents(p[k_ok], pts, loc.phi)
-        n = np.cross(tg.Xs, tg.Xphi)
-        n = n / np.linalg.norm(n, axis=1, keepdims=True)
-        normal[k_ok] = np.where(n[:, 2:3] < 0, -n, n)
+        normal[k_ok] = pl.normals(p[k_ok], pts, loc.phi)
         ok[k_ok[~good]] = False
     return Followed(s, phi, G, X, normal, ok)
