@@ -4,12 +4,16 @@
 the gap. A wheelset's roll solve (:mod:`~switchsurf.contact.wheelset`) asks
 each wheel for its deepest contact at a few rolls close together, between
 which the minima move by a fraction of a millimetre, or a few on a
-conformal tread: :func:`follow` descends from each *seed* (a minimum at the
-previous roll) along the contact locus g(s)
-(:mod:`~switchsurf.contact.locus`) to the local minimum it now lies in, in
-steps along the profile that start at ``DESCENT_STEP`` and double until g′
-changes sign, and refines it as the full search does
-(:func:`~switchsurf.contact.locus.refine_brackets`).
+conformal tread: :func:`follow` takes each *seed* (a minimum at the
+previous roll, or a valley of the search's coarse grid) to the local minimum
+it now lies in. First by Newton's method in the profile point and the
+circle's angle (:func:`~switchsurf.contact.locus.newton_minimum`: a few
+evaluations, each reading three points per seed at once); where that does
+not converge, by a descent along the contact locus g(s)
+(:mod:`~switchsurf.contact.locus`), in steps along the profile that start at
+``DESCENT_STEP`` and double until g′ changes sign, the valley then found as
+the full search finds it (Newton's method again, else
+:func:`~switchsurf.contact.locus.refine_brackets`).
 
 It sees only the valleys it is given. The wheelset's solve therefore checks
 every roll it settles on with a full search, and where that finds a deeper
@@ -109,7 +113,7 @@ def follow(pl, p, s0, x0):
     (:func:`~switchsurf.contact.locus.newton_minimum`); where
     that does not converge (a minimum at the rail's edge, or a valley that
     is not convex from the seed), by a descent along the locus
-    (:func:`_descend`).
+    (``_descend``).
 
     Parameters
     ----------

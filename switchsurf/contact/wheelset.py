@@ -92,7 +92,7 @@ from .tracking import follow
 from .wheel import WheelProfile
 
 __all__ = ["Wheelset", "RailPair", "RailFrames", "WheelsetContact", "WheelsetSolution", "wheelset_contact",
-           "solve_wheelsets", "follow_side", "Seeds", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
+           "solve_wheelsets", "BANK_TOLERANCE", "LIFT_TOL", "MAX_ITERATIONS", "MAX_STEP",
            "CHECK_TOL", "MAX_ROUNDS", "SAME_SEED",
            "hermite_root"]
 
@@ -871,7 +871,7 @@ def follow_side(surface, wheel, q, k, seeds):
     Returns
     -------
     dz, slope : ndarray, shape (m,)
-        As :class:`SideTouch`'s; NaN where no seed was followed to a minimum.
+        As ``SideTouch``'s; NaN where no seed was followed to a minimum.
     moved : Seeds
         The minima reached, as the seeds of the next step.
     """
