@@ -74,7 +74,9 @@ def test_on_the_approach_delta_r_is_odd_in_y(rails, wheelset):
         a = ss.wheelset_contact(rails, wheelset, 1.0, y)
         b = ss.wheelset_contact(rails, wheelset, 1.0, -y)
         assert a.delta_r > 0 and a.roll > 0          # shifted left: the left wheel rolls on a larger radius
-        assert b.delta_r == pytest.approx(-a.delta_r, abs=1e-10)
+        # Δr to 1e-8 m, as in test_wheelset's symmetric track: each search stops where the gap is within
+        # 1e-12 m of its minimum, which places a contact on a conformal tread nm apart in mirrored searches
+        assert b.delta_r == pytest.approx(-a.delta_r, abs=1e-8)
         assert b.roll == pytest.approx(-a.roll, abs=1e-12)
         assert b.dz == pytest.approx(a.dz, abs=1e-12)
 
