@@ -21,8 +21,8 @@ Run ``python benchmarks/bench_wheelset.py`` (``--quick`` for a smaller table).
    against the same baseline (the issue's 3.3×).
 
 Measured (Linux x86_64, Intel Xeon, 2 CPUs shared with other work, Python
-3.11.7, numpy 2.4.6, scipy 1.17.1; two runs each, alternating, in one
-sitting, the "before" with ``PYTHONPATH`` at a checkout of f74d1ec;
+3.11.7, numpy 2.4.6, scipy 1.17.1; two runs each, alternating, in each of two
+sittings, the "before" with ``PYTHONPATH`` at a checkout of f74d1ec;
 ``docs/development/speed.md`` says what changed). Before, every roll step
 searched both wheels in full; now the steps follow each wheel's minima
 (``switchsurf.contact.tracking``) and one full search of each wheel checks
@@ -31,8 +31,8 @@ the roll they settle on:
 ==============================================  ==============  ==============
                                                 before          after
 ==============================================  ==============  ==============
-positions per second (goal >= 300)              107–118         367–386
-NdBSpline point evaluations per position        10,200–10,800   3090–3240
+positions per second (goal >= 300)              107–122         367–402
+NdBSpline point evaluations per position        9,800–10,800    3000–3240
 roll steps per position, max                    3.60, 5         3.61, 5
 full searches of a wheel per position           4.60            1.00
 ``height`` points per position                  8138            1970–1994
