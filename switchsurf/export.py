@@ -96,10 +96,11 @@ def surface_mesh(surface, n_t=21, n_S=201, S=None, segments=None, *, progress=No
         Explicit, increasing track positions (m).
     segments : sequence of int, optional
         Segments to include (default all).
-    progress : callable, optional
+    progress : callable or bool, optional
         Called as ``progress(done, total, "meshing")`` as the samples are
         evaluated, segment by segment in ``MESH_BLOCKS`` (10) blocks of S
-        (:mod:`switchsurf.progress`). Default: silent.
+        (:mod:`switchsurf.progress`; True draws a bar on standard error).
+        Default: silent.
 
     Returns
     -------

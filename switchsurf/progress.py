@@ -11,10 +11,11 @@ units in all (positions, segments, slices) and ``message`` a few words saying
 what the work is. It is called once with ``done = 0`` before the work starts
 and once with ``done = total`` when it ends.
 
-- ``None`` (the default) is :func:`silent`: the library prints nothing.
+- ``None`` (the default) is :func:`silent`: the library prints nothing;
+  so is ``False``.
 - :func:`stderr_bar` draws a text bar on standard error, but only once the
   work has taken longer than its ``delay`` (0.5 s), so quick jobs stay
-  silent; the command line uses it.
+  silent; the command line uses it. ``True`` is a new ``stderr_bar()``.
 - In a notebook, :func:`switchsurf.course.widgets.progress_bar` shows an
   ipywidgets bar.
 
@@ -79,16 +80,17 @@ def silent(done, total, message=""):
 
 
 def as_progress(progress):
-    """The callable a long function calls: ``silent`` for None, the object itself when it is callable,
-    its ``update`` method when it has one.
+    """The callable a long function calls: ``silent`` for None or False, a new :func:`stderr_bar` for True,
+    the object itself when it is callable, its ``update`` method when it has one.
 
     Parameters
     ----------
-    progress : callable, object with an ``update`` method, or None
+    progress : callable, object with an ``update`` method, bool or None
         What the caller of a long function passed as its ``progress``
         keyword: a function of ``(done, total, message)`` (such as
         :func:`stderr_bar`'s bar), an object with an
-        ``update(done, total, message)`` method, or None for :func:`silent`.
+        ``update(done, total, message)`` method, None or False for
+        :func:`silent`, True for a text bar on standard error.
 
     Returns
     -------
@@ -100,15 +102,18 @@ def as_progress(progress):
     TypeError
         Anything else, naming what was given.
     """
-    if progress is None:
+    if progress is None or progress is False:
         return silent
+    if progress is True:
+        return stderr_bar()
     if callable(progress):
         return progress
     update = getattr(progress, "update", None)
     if callable(update):
         return update
     raise TypeError(f"progress = {progress!r} is neither callable nor has an update(done, total, message) "
-                    "method; pass None, switchsurf.progress.stderr_bar(), or a function of (done, total, message)")
+                    "method; pass None (or False), True (or switchsurf.progress.stderr_bar()), or a function of "
+                    "(done, total, message)")
 
 
 class StderrBar:

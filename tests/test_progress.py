@@ -99,6 +99,21 @@ def test_as_progress_takes_none_callables_and_update_objects():
         as_progress(42)
 
 
+def test_as_progress_takes_false_for_silent_and_true_for_a_bar():
+    assert as_progress(False) is silent
+    bar = as_progress(True)
+    assert isinstance(bar, StderrBar)
+    assert as_progress(True) is not bar                  # a new bar for each long call
+
+
+def test_contact_geometry_with_progress_false_or_true(capsys):
+    rails, ws = ss.demo.rails(), ss.demo.wheelset()
+    quiet = ss.contact_geometry(rails, ws, [12.0], [0.0, 0.002], progress=False)
+    shown = ss.contact_geometry(rails, ws, [12.0], [0.0, 0.002], progress=True)
+    assert np.array_equal(quiet.dz, shown.dz) and np.array_equal(quiet.roll, shown.roll)
+    assert capsys.readouterr().out == ""                 # a bar goes to standard error, nothing to stdout
+
+
 # ---------------------------------------------------------------- the library's long functions
 @pytest.fixture(scope="module")
 def demo_surface():

@@ -243,10 +243,11 @@ def contact_geometry(rails, wheelset, S, y, yaw=0.0, executor=None, *, near=0.00
         :func:`~switchsurf.first_touch`.
     chunk : int
         Positions per chunk (default :data:`CHUNK`).
-    progress : callable, optional
+    progress : callable or bool, optional
         Called as ``progress(done, total, "contact geometry")`` before the
         first chunk and as each finishes (:mod:`switchsurf.progress`, e.g.
-        ``switchsurf.progress.stderr_bar()``). Default: silent.
+        ``switchsurf.progress.stderr_bar()``, or True for one). Default:
+        silent (also False).
 
     Returns
     -------

@@ -125,7 +125,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..progress import as_progress
+from ..progress import as_progress, silent
 from ..validate import count
 from .locus import EDGE_F, LOCUS_STEPS, TOL_PHI, TOL_S, Brackets, Locus, find_edge, refine_brackets, solve_locus
 from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, WheelTangents, check_query,
@@ -827,10 +827,10 @@ def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, n
         :func:`first_touch`.
     chunk : int
         Positions searched together (memory ~ chunk × 100 profile points).
-    progress : callable, optional
+    progress : callable or bool, optional
         Called as ``progress(done, total, "first touch")`` before the first
         chunk and after each (:mod:`switchsurf.progress`; e.g.
-        ``switchsurf.progress.stderr_bar()``); with a progress the chunks
+        ``switchsurf.progress.stderr_bar()``, or True for one); with a progress the chunks
         hold at most ``PROGRESS_CHUNK`` (32) positions. Default: silent.
 
     Returns
@@ -860,7 +860,7 @@ def contact_scan(surface, wheel, S, y=0.0, *, roll=0.0, yaw=0.0, pivot_y=None, n
     report = as_progress(progress)
     touches = []
     step = count(chunk, "chunk", minimum=1, error=ContactError)
-    if progress is not None:
+    if report is not silent:
         step = min(step, PROGRESS_CHUNK)
     report(0, query.size, "first touch")
     for c0 in range(0, query.size, step):

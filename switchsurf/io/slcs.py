@@ -476,7 +476,7 @@ def read_slices(path, side="right", profile_scale=None, *, plain_ends=(False, Fa
         The first (last) slice is a plain rail swept beyond it (the incoming
         or outgoing rail of a switch); a slices file cannot say so itself
         (:attr:`SliceSet.plain_ends`).
-    progress : callable, optional
+    progress : callable or bool, optional
         Called as ``progress(done, n_slices, "reading slices")`` as the
         profiles are read and cleaned, where the time goes (the full UK
         crossing, 148 slices: about 0.3 s); see :mod:`switchsurf.progress`.
