@@ -181,30 +181,25 @@ def _solve_with_edge_slopes(pl, p, g, phi0, tol, maxit, multistart):
 
 def _start_nearby(pl, p, g, lo, hi, phi, values, ok):
     """Where there is no rail at the start (just beyond the rail's edge), start ``NEARBY_STARTS`` either side."""
-    for d in NEARBY_STARTS:
-        for sign in (1.0, -1.0):
-            miss = np.flatnonzero(~ok & (lo <= hi))
-            if miss.size == 0:
-                return
-            gm = g.take(miss)
-            ph = np.clip(phi[miss] + sign * d, lo[miss], hi[miss])
-            e = pl.evaluate(p[miss], gm, ph)
-            good = np.isfinite(e.F) & np.isfinite(e.G)
-            j = miss[good]
-            phi[j] = ph[good]
-            for mine, new in zip(values, e):
-                mine[j] = new[good]
-            ok[j] = True
+    _restart(pl, p, g, lo, hi, phi, values, ok,
+             (lambda miss, gm, d=d * sign: phi[miss] + d for d in NEARBY_STARTS for sign in (1.0, -1.0)))
 
 
 def _start_off_centre(pl, p, g, lo, hi, phi, values, ok):
     """Where there is no rail at the start, start ahead or behind instead (in place: phi, values, ok)."""
-    for x_try in OFF_CENTRE_STARTS:
+    _restart(pl, p, g, lo, hi, phi, values, ok,
+             (lambda miss, gm, x=x: pl.phi_at_x(p[miss], gm, x) for x in OFF_CENTRE_STARTS))
+
+
+def _restart(pl, p, g, lo, hi, phi, values, ok, starts):
+    """Each pair with no rail at its start tried at the angles ``start(miss, g_miss)`` of ``starts`` in turn
+    (clipped to its bounds), until it has one (in place: phi, values, ok)."""
+    for start in starts:
         miss = np.flatnonzero(~ok & (lo <= hi))
         if miss.size == 0:
-            break
+            return
         gm = g.take(miss)
-        ph = np.clip(pl.phi_at_x(p[miss], gm, x_try), lo[miss], hi[miss])
+        ph = np.clip(start(miss, gm), lo[miss], hi[miss])
         e = pl.evaluate(p[miss], gm, ph)
         good = np.isfinite(e.F) & np.isfinite(e.G)
         j = miss[good]

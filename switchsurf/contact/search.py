@@ -93,8 +93,8 @@ read of the surface is its lateral extent near each position (sampled with
 A wheelset's roll steps (:mod:`~switchsurf.contact.wheelset`) need each
 wheel's deepest contact at rolls close together: :func:`valleys` gives the
 coarse grid's valleys to start from, which
-:mod:`~switchsurf.contact.tracking` follows; :func:`search_query` is the
-full search of a checked query, which checks the roll they settle on.
+:mod:`~switchsurf.contact.tracking` follows; :func:`contact_scan` checks
+the roll they settle on.
 
 Limits
 ------
@@ -133,7 +133,7 @@ from .placement import (X_FRACTION, ContactError, Placement, ProfilePoints, Whee
 from .results import Contact, ContactScan, FirstTouch
 
 __all__ = ["Contact", "FirstTouch", "ContactScan", "ContactError", "first_touch", "contact_scan",
-           "rail_height", "search_query", "valleys"]
+           "rail_height", "valleys"]
 
 # ---------------------------------------------------------------- tuning (named, not passed)
 #: Spacing (m) of the coarse pass's profile points along the wheel's arc length.
@@ -646,42 +646,12 @@ def _touches(pl, query, coarse, cands, final):
     return touches
 
 
-def _search(surface, wheel, query, fine=True):
-    """First touch at every position of a :class:`~switchsurf.contact.placement.Query`: a list of FirstTouch.
-
-    ``fine=False`` leaves out the fine pass: a quick look for the deepest valleys (seeds for
-    :mod:`~switchsurf.contact.tracking`), which may miss a dip narrower than the coarse grid.
-    """
+def _search(surface, wheel, query):
+    """First touch at every position of a :class:`~switchsurf.contact.placement.Query`: a list of FirstTouch."""
     pl = Placement(surface, wheel, query)
-    coarse = _coarse_pass(pl, query, fine)
+    coarse = _coarse_pass(pl, query)
     cands = _candidates(pl, coarse, query.near)
     return _touches(pl, query, coarse, cands, _finalists(pl, cands))
-
-
-def search_query(surface, wheel, query):
-    """The first touch at every position of a checked query: :func:`contact_scan` without its checks.
-
-    Parameters
-    ----------
-    surface : RunningSurface
-        The rail.
-    wheel : WheelProfile
-        The wheel.
-    query : Query
-        The positions (:func:`~switchsurf.contact.placement.check_query`); they
-        are searched together.
-
-    Returns
-    -------
-    list of FirstTouch
-        One per position, as :func:`first_touch` gives it.
-
-    Raises
-    ------
-    ContactError
-        A position where no profile point meets the rail.
-    """
-    return _search(surface, wheel, query)
 
 
 def valleys(surface, wheel, query, margin=COARSE_MARGIN):

@@ -87,7 +87,7 @@ from ..track import Track
 from ..validate import angle, length, positive, real, real_scalar
 from .placement import ContactError, Placement, check_query
 from .results import FirstTouch
-from .search import search_query, valleys
+from .search import contact_scan, valleys
 from .tracking import follow
 from .wheel import WheelProfile
 
@@ -113,8 +113,6 @@ CHECK_TOL = 1e-9
 MAX_ROUNDS = 3
 #: Two seeds of one position closer than this along the profile (m) are one.
 SAME_SEED = 1e-6
-#: Positions searched together by a wheel's full search (as :func:`~switchsurf.contact_scan`'s chunk).
-SEARCH_CHUNK = 256
 #: Points per segment (part) sampled for a rail's lateral extent in the range check.
 EXTENT_SAMPLES = 33
 
@@ -700,18 +698,14 @@ def touch_side(surface, wheel, q, near):
     -------
     SideTouch
     """
-    query = check_query(surface, wheel, q.S, q.shift, q.roll, q.yaw, q.pivot, near)
-    touches = []
-    for c0 in range(0, query.size, SEARCH_CHUNK):
-        touches += search_query(surface, wheel, query.part(slice(c0, c0 + SEARCH_CHUNK)))
+    scan = contact_scan(surface, wheel, q.S, q.shift, roll=q.roll, yaw=q.yaw, pivot_y=q.pivot, near=near)
     n = q.S.size
-    dz = np.array([t.dz for t in touches])
-    X = np.array([(t.contacts[0].x, t.contacts[0].y, t.contacts[0].z) for t in touches]).reshape(n, 3)
-    C = np.stack([q.S, q.shift + q.pivot, wheel.nominal_radius + dz], axis=-1)
-    normal = np.array([t.contacts[0].normal for t in touches]).reshape(n, 3)
+    X = np.stack([scan.x, scan.y, scan.z], axis=-1)
+    C = np.stack([q.S, q.shift + q.pivot, wheel.nominal_radius + scan.dz], axis=-1)
+    normal = np.array([t.contacts[0].normal for t in scan.touches]).reshape(n, 3)
     nh = normal / normal[:, 2:3]
     slope = -np.einsum("ni,ni->n", nh, np.cross(q.axis, X - C))
-    return SideTouch(dz + q.lift, slope, touches)
+    return SideTouch(scan.dz + q.lift, slope, scan.touches)
 
 
 class WheelsetSolution(NamedTuple):
